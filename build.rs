@@ -1,0 +1,221 @@
+//! Reads modelDescription/modelDescription.xml (the single source of truth for
+//! the FMU interface) and generates the value-reference table and GUID used by
+//! the Rust code, so the two cannot drift. It also checks what fmpy's validator
+//! would reject later: unique value references, every output listed in
+//! <ModelStructure>, and units declared.
+
+use serde::Deserialize;
+use std::collections::{BTreeSet, HashSet};
+use std::fmt::Write as _;
+
+#[derive(Deserialize)]
+struct ModelDescription {
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@modelName")]
+    model_name: String,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: Interface,
+    #[serde(rename = "UnitDefinitions")]
+    units: UnitDefinitions,
+    #[serde(rename = "ModelVariables")]
+    variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    structure: ModelStructure,
+}
+
+#[derive(Deserialize)]
+struct Interface {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: String,
+}
+
+#[derive(Deserialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    units: Vec<Named>,
+}
+
+#[derive(Deserialize)]
+struct Named {
+    #[serde(rename = "@name")]
+    name: String,
+}
+
+#[derive(Deserialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    variables: Vec<ScalarVariable>,
+}
+
+#[derive(Deserialize)]
+struct TypeElement {
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
+    #[serde(rename = "@start")]
+    start: Option<String>,
+}
+
+#[derive(Deserialize)]
+struct ScalarVariable {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@causality")]
+    causality: String,
+    #[serde(rename = "@variability")]
+    variability: Option<String>,
+    #[serde(rename = "@description")]
+    description: Option<String>,
+    #[serde(rename = "Real")]
+    real: Option<TypeElement>,
+    #[serde(rename = "Integer")]
+    integer: Option<TypeElement>,
+    #[serde(rename = "Boolean")]
+    boolean: Option<TypeElement>,
+    #[serde(rename = "String")]
+    string: Option<TypeElement>,
+}
+
+#[derive(Deserialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs")]
+    outputs: Option<Unknowns>,
+}
+
+#[derive(Deserialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    unknowns: Vec<Unknown>,
+}
+
+#[derive(Deserialize)]
+struct Unknown {
+    #[serde(rename = "@index")]
+    index: usize,
+}
+
+/// `left.probe_ux` → `LEFT_PROBE_UX`, `cover.E_p` → `COVER_E_P`.
+fn const_name(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_uppercase()
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+fn main() {
+    let path = "modelDescription/modelDescription.xml";
+    println!("cargo:rerun-if-changed={path}");
+    let xml = std::fs::read_to_string(path).expect("read modelDescription.xml");
+    let md: ModelDescription = quick_xml::de::from_str(&xml).expect("parse modelDescription.xml");
+
+    let units: HashSet<&str> = md.units.units.iter().map(|u| u.name.as_str()).collect();
+    let mut seen_vr = HashSet::new();
+    let mut seen_name = HashSet::new();
+    let mut outputs = BTreeSet::new();
+    let mut table = String::new();
+    let mut consts = String::new();
+    for (i, v) in md.variables.variables.iter().enumerate() {
+        let (ty, elem) = match (&v.real, &v.integer, &v.boolean, &v.string) {
+            (Some(e), None, None, None) => ("Real", e),
+            (None, Some(e), None, None) => ("Integer", e),
+            (None, None, Some(e), None) => ("Boolean", e),
+            (None, None, None, Some(e)) => ("String", e),
+            _ => panic!("variable {} must have exactly one type element", v.name),
+        };
+        assert!(
+            seen_vr.insert(v.value_reference),
+            "value reference {} used twice",
+            v.value_reference
+        );
+        assert!(
+            seen_name.insert(v.name.clone()),
+            "variable name {} used twice",
+            v.name
+        );
+        if let Some(u) = &elem.unit {
+            assert!(
+                units.contains(u.as_str()),
+                "unit {u} of {} is not in UnitDefinitions",
+                v.name
+            );
+        }
+        if v.causality == "output" {
+            outputs.insert(i + 1);
+        }
+        if matches!(v.causality.as_str(), "input" | "parameter") {
+            assert!(
+                elem.start.is_some(),
+                "{} ({}) needs a start value",
+                v.name,
+                v.causality
+            );
+        }
+        let desc = v.description.clone().unwrap_or_default();
+        assert!(!desc.is_empty(), "{} has no description", v.name);
+        let _ = writeln!(
+            consts,
+            "    pub const {}: u32 = {};",
+            const_name(&v.name),
+            v.value_reference
+        );
+        let _ = writeln!(
+            table,
+            "    Variable {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: {:?}, start: {:?}, unit: {:?}, description: {:?} }},",
+            v.name,
+            v.value_reference,
+            match v.causality.as_str() {
+                "input" => "Input",
+                "output" => "Output",
+                "parameter" => "Parameter",
+                "local" => "Local",
+                other => panic!("causality {other} of {} is not supported", v.name),
+            },
+            v.variability.clone().unwrap_or_else(|| "continuous".into()),
+            elem.start,
+            elem.unit.clone().unwrap_or_default(),
+            desc,
+        );
+    }
+    let listed: BTreeSet<usize> = md
+        .structure
+        .outputs
+        .map(|o| o.unknowns.iter().map(|u| u.index).collect())
+        .unwrap_or_default();
+    assert_eq!(
+        listed, outputs,
+        "<ModelStructure><Outputs> must list exactly the outputs (1-based indices)"
+    );
+
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "/// GUID of modelDescription.xml; fmi2Instantiate rejects any other."
+    );
+    let _ = writeln!(out, "pub const GUID: &str = {:?};", md.guid);
+    let _ = writeln!(out, "pub const MODEL_NAME: &str = {:?};", md.model_name);
+    let _ = writeln!(out, "/// The shared library's file name inside the FMU.");
+    let _ = writeln!(
+        out,
+        "pub const MODEL_IDENTIFIER: &str = {:?};",
+        md.co_simulation.model_identifier
+    );
+    let _ = writeln!(
+        out,
+        "/// Value references, named after the variables.\npub mod vr {{\n{consts}}}"
+    );
+    let _ = writeln!(
+        out,
+        "/// Every variable of modelDescription.xml, in document order."
+    );
+    let _ = writeln!(out, "pub static VARIABLES: &[Variable] = &[\n{table}];");
+    let dest =
+        std::path::Path::new(&std::env::var("OUT_DIR").unwrap()).join("model_description.rs");
+    std::fs::write(dest, out).expect("write generated table");
+}

@@ -1,0 +1,46 @@
+//! The `vocalfold` command-line program: simulate without FMI, package the FMU,
+//! write the mesh, benchmark the time step.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+use vocalfold::cli;
+
+#[derive(Parser)]
+#[command(
+    name = "vocalfold",
+    version,
+    about = "Finite-element vocal-fold model and FMI 2.0 FMU packager"
+)]
+struct Args {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run the model (the same code as the FMU, no FMI) and write a CSV.
+    Simulate(cli::SimulateArgs),
+    /// Write fmus/VocalFold.fmu from the built shared library.
+    Package(cli::PackageArgs),
+    /// Mesh one fold and write it as VTU for ParaView.
+    Mesh(cli::MeshArgs),
+    /// Measure the cost of one internal time step.
+    Bench(cli::BenchArgs),
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let result = match args.command {
+        Command::Simulate(a) => cli::simulate(&a),
+        Command::Package(a) => cli::package(&a),
+        Command::Mesh(a) => cli::mesh(&a),
+        Command::Bench(a) => cli::bench(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("vocalfold: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

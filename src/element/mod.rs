@@ -1,0 +1,4 @@
+//! Element matrices. Kernels take node coordinates and return small fixed-size
+//! matrices; assembly scatters them.
+
+pub mod tri3;

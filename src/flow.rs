@@ -1,0 +1,330 @@
+//! Quasi-steady Bernoulli flow through the glottis (thesis chapter 3), with the
+//! corrections of ../shared/reference/PARAMETERS.md ("pitfalls"):
+//!
+//! * flow rate, lungs (stagnant, P_up) to the separation point (P_down):
+//!   P_up − P_down = (ρ/2) Q²/A_S² + R_v Q, i.e. Q = A_S √(2ΔP/ρ) (eq. 3.6) when the
+//!   viscous resistance R_v is off, and the loss included consistently when on;
+//! * separation where the *interpolated* area first reaches γ_S A_min downstream
+//!   of the minimum (eq. 3.7), at the exit if it never does;
+//! * intraglottal pressure marched from P_up (eq. 3.11 in pressure form):
+//!   p(s) = P_up − α (ρ Q²/2)(1/A(s)² − 1/A₀²) − Q R_v(s₀→s),
+//!   and P_down downstream of separation;
+//! * Poiseuille loss of a slit of length l_g (Ishizaka & Flanagan 1972):
+//!   dp/ds = 12 μ Q / (l_g h³), integrated exactly for a gap h linear in s;
+//! * a closed glottis (gap ≤ h_closed somewhere): Q = 0, P_up up to the closure,
+//!   P_down after it;
+//! * a reversed pressure difference: the same problem solved from the superior
+//!   end, Q < 0.
+//!
+//! Areas are A = l_g h with l_g the fold length and h the gap between the folds.
+
+/// Constants of the flow model, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlowParams {
+    /// Air density ρ [kg/m³].
+    pub rho: f64,
+    /// Air dynamic viscosity μ [Pa·s].
+    pub mu: f64,
+    /// Vena-contracta loss factor α [-] (thesis: 1.25).
+    pub alpha_vc: f64,
+    /// Separation area ratio γ_S = A_S/A_min [-].
+    pub gamma_sep: f64,
+    /// Include the Poiseuille loss.
+    pub viscous: bool,
+    /// Glottal (fold) length l_g [m].
+    pub length: f64,
+}
+
+/// The flow state for one glottal geometry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlowSolution {
+    /// Volume flow rate, positive inferior → superior [m³/s].
+    pub q: f64,
+    /// Minimum area [m²].
+    pub a_min: f64,
+    /// Minimum gap [m].
+    pub h_min: f64,
+    /// x of the minimum area [m].
+    pub x_min: f64,
+    /// x of flow separation [m] (of the closure when closed).
+    pub x_sep: f64,
+    /// Whether the glottis is closed.
+    pub closed: bool,
+    /// +1 for flow toward +x, −1 for reversed flow.
+    dir: f64,
+    /// Stations in the streamwise coordinate s = dir·x, ascending, and their gaps.
+    s: Vec<f64>,
+    h: Vec<f64>,
+    /// ∫ 12 μ /(l_g h³) ds from s₀ to each station [Pa·s/m³].
+    resistance: Vec<f64>,
+    s_sep: f64,
+    p_up: f64,
+    p_down: f64,
+    /// α ρ Q²/2 [Pa·m⁴] and 1/A₀² [1/m⁴].
+    bernoulli: f64,
+    inv_a0_sq: f64,
+    length: f64,
+    mu: f64,
+    viscous: bool,
+}
+
+/// ∫ ds / h³ over [0, Δs] for h linear from h_a to h_b.
+fn inv_cube_integral(ds: f64, ha: f64, hb: f64) -> f64 {
+    ds * (ha + hb) / (2.0 * ha * ha * hb * hb)
+}
+
+impl FlowSolution {
+    /// Locates s: the index i of the segment [s_i, s_{i+1}] and the gap there.
+    fn locate(&self, s: f64) -> (usize, f64) {
+        let n = self.s.len();
+        let s = s.clamp(self.s[0], self.s[n - 1]);
+        let i = match self.s.partition_point(|&si| si <= s) {
+            0 => 0,
+            k => (k - 1).min(n - 2),
+        };
+        let t = (s - self.s[i]) / (self.s[i + 1] - self.s[i]);
+        (i, self.h[i] + t * (self.h[i + 1] - self.h[i]))
+    }
+
+    /// Static pressure [Pa] at x on the medial surface.
+    pub fn pressure_at(&self, x: f64) -> f64 {
+        let s = self.dir * x;
+        if self.s.len() < 2 {
+            return self.p_up;
+        }
+        if s > self.s_sep {
+            return self.p_down;
+        }
+        if self.closed {
+            return self.p_up;
+        }
+        let (i, h) = self.locate(s);
+        let a = self.length * h;
+        let mut p = self.p_up - self.bernoulli * (1.0 / (a * a) - self.inv_a0_sq);
+        if self.viscous {
+            let r = self.resistance[i]
+                + 12.0 * self.mu / self.length
+                    * inv_cube_integral(s.max(self.s[0]) - self.s[i], self.h[i], h);
+            p -= self.q.abs() * r;
+        }
+        p
+    }
+}
+
+/// Solves the flow for gaps `h` [m] at stations `x` [m] (ascending, at least 2),
+/// `h_closed` [m] the gap at or below which the glottis counts as closed.
+pub fn solve_flow(
+    params: &FlowParams,
+    x: &[f64],
+    h: &[f64],
+    p_sub: f64,
+    p_supra: f64,
+    h_closed: f64,
+) -> FlowSolution {
+    debug_assert_eq!(x.len(), h.len());
+    let forward = p_sub >= p_supra;
+    let dir = if forward { 1.0 } else { -1.0 };
+    let (p_up, p_down) = if forward {
+        (p_sub, p_supra)
+    } else {
+        (p_supra, p_sub)
+    };
+    let (mut s, mut hs): (Vec<f64>, Vec<f64>) = (x.iter().map(|&v| dir * v).collect(), h.to_vec());
+    if !forward {
+        s.reverse();
+        hs.reverse();
+    }
+    let n = s.len();
+    let l = params.length;
+    let mut sol = FlowSolution {
+        q: 0.0,
+        a_min: 0.0,
+        h_min: 0.0,
+        x_min: 0.0,
+        x_sep: 0.0,
+        closed: true,
+        dir,
+        s,
+        h: hs,
+        resistance: vec![0.0; n],
+        s_sep: f64::INFINITY,
+        p_up,
+        p_down,
+        bernoulli: 0.0,
+        inv_a0_sq: 0.0,
+        length: l,
+        mu: params.mu,
+        viscous: params.viscous,
+    };
+    if n < 2 {
+        return sol;
+    }
+    let (s, hs) = (&sol.s, &sol.h);
+    let i_min = (0..n)
+        .min_by(|&a, &b| hs[a].total_cmp(&hs[b]))
+        .expect("n ≥ 2");
+    sol.h_min = hs[i_min];
+    sol.a_min = l * hs[i_min];
+    sol.x_min = dir * s[i_min];
+
+    if let Some(i_c) = (0..n).find(|&i| hs[i] <= h_closed) {
+        sol.s_sep = s[i_c];
+        sol.x_sep = dir * s[i_c];
+        return sol;
+    }
+    sol.closed = false;
+
+    // Separation: where the interpolated gap first reaches γ_S h_min past the minimum.
+    let h_target = params.gamma_sep * sol.h_min;
+    let (mut s_sep, mut h_sep) = (s[n - 1], hs[n - 1]);
+    for j in i_min..n - 1 {
+        if hs[j + 1] >= h_target {
+            let t = ((h_target - hs[j]) / (hs[j + 1] - hs[j])).clamp(0.0, 1.0);
+            s_sep = s[j] + t * (s[j + 1] - s[j]);
+            h_sep = h_target;
+            break;
+        }
+    }
+    sol.s_sep = s_sep;
+    sol.x_sep = dir * s_sep;
+
+    let visc = 12.0 * params.mu / l;
+    for i in 1..n {
+        sol.resistance[i] =
+            sol.resistance[i - 1] + visc * inv_cube_integral(s[i] - s[i - 1], hs[i - 1], hs[i]);
+    }
+    let r_v = if params.viscous {
+        let (i, h_at) = sol.locate(s_sep);
+        sol.resistance[i] + visc * inv_cube_integral(s_sep - sol.s[i], sol.h[i], h_at)
+    } else {
+        0.0
+    };
+    // (ρ/2) Q²/A_S² + R_v Q = ΔP, solved in the cancellation-free form.
+    let dp = p_up - p_down;
+    let a_s = l * h_sep;
+    let k = 0.5 * params.rho / (a_s * a_s);
+    let q = if dp > 0.0 {
+        2.0 * dp / (r_v + (r_v * r_v + 4.0 * k * dp).sqrt())
+    } else {
+        0.0
+    };
+    sol.q = dir * q;
+    sol.bernoulli = params.alpha_vc * 0.5 * params.rho * q * q;
+    let a0 = l * sol.h[0];
+    sol.inv_a0_sq = 1.0 / (a0 * a0);
+    sol
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(viscous: bool) -> FlowParams {
+        FlowParams {
+            rho: 1.2,
+            mu: 1.8e-5,
+            alpha_vc: 1.25,
+            gamma_sep: 1.2,
+            viscous,
+            length: 0.014,
+        }
+    }
+
+    /// A convergent–divergent channel: gap 0.8 mm → 0.1 mm at x = 3 mm → 0.5 mm at 4.5 mm.
+    fn channel() -> (Vec<f64>, Vec<f64>) {
+        let x: Vec<f64> = (0..=45).map(|i| i as f64 * 1e-4).collect();
+        let h = x
+            .iter()
+            .map(|&x| {
+                if x <= 3e-3 {
+                    8e-4 - 7e-4 * x / 3e-3
+                } else {
+                    1e-4 + 4e-4 * (x - 3e-3) / 1.5e-3
+                }
+            })
+            .collect();
+        (x, h)
+    }
+
+    #[test]
+    fn inviscid_flow_matches_the_closed_form() {
+        let (x, h) = channel();
+        let p = params(false);
+        let (p_sub, p_supra) = (800.0, 0.0);
+        let sol = solve_flow(&p, &x, &h, p_sub, p_supra, 1e-6);
+        let a_min = p.length * 1e-4;
+        let a_s = p.gamma_sep * a_min;
+        let q = a_s * (2.0 * (p_sub - p_supra) / p.rho).sqrt();
+        assert!((sol.q - q).abs() < 1e-12 * q);
+        assert!((sol.a_min - a_min).abs() < 1e-15);
+        // Separation where h = 1.2e-4 on the divergent line: x = 3e-3 + 0.2e-4/4e-4·1.5e-3.
+        assert!((sol.x_sep - (3e-3 + 0.05 * 1.5e-3)).abs() < 1e-12);
+        let a0 = p.length * 8e-4;
+        for &xi in &[0.0, 1e-3, 2.05e-3, 3e-3] {
+            let hx = 8e-4 - 7e-4 * xi / 3e-3; // on the convergent line
+            let a = p.length * hx;
+            let expected =
+                p_sub - p.alpha_vc * 0.5 * p.rho * q * q * (1.0 / (a * a) - 1.0 / (a0 * a0));
+            assert!(
+                (sol.pressure_at(xi) - expected).abs() < 1e-9 * p_sub,
+                "x = {xi}"
+            );
+        }
+        assert_eq!(sol.pressure_at(4e-3), p_supra);
+    }
+
+    #[test]
+    fn viscous_flow_in_a_uniform_slit_matches_poiseuille_with_exit_loss() {
+        // Uniform gap: the area never grows, separation is at the exit, A_S = A.
+        let h0 = 2e-4;
+        let x: Vec<f64> = (0..=10).map(|i| i as f64 * 3e-4).collect();
+        let h = vec![h0; x.len()];
+        let p = params(true);
+        let dp = 500.0;
+        let sol = solve_flow(&p, &x, &h, dp, 0.0, 1e-6);
+        let len = 3e-3;
+        let r = 12.0 * p.mu * len / (p.length * h0.powi(3));
+        let k = 0.5 * p.rho / (p.length * h0).powi(2);
+        let q = (-r + (r * r + 4.0 * k * dp).sqrt()) / (2.0 * k);
+        assert!((sol.q - q).abs() < 1e-12 * q);
+        // Pressure falls linearly by the Poiseuille drop (no area change).
+        for &xi in &[0.0, 1.2e-3, 2.9e-3] {
+            let expected = dp - q * 12.0 * p.mu * xi / (p.length * h0.powi(3));
+            assert!((sol.pressure_at(xi) - expected).abs() < 1e-9 * dp);
+        }
+    }
+
+    #[test]
+    fn reversed_pressure_gives_the_mirrored_flow() {
+        let (x, h) = channel();
+        let p = params(true);
+        let fwd = solve_flow(&p, &x, &h, 600.0, 100.0, 1e-6);
+        // Mirror the channel about its mid-point and swap the pressures.
+        let xm: Vec<f64> = x.iter().rev().map(|&v| 4.5e-3 - v).collect();
+        let hm: Vec<f64> = h.iter().rev().copied().collect();
+        let rev = solve_flow(&p, &xm, &hm, 100.0, 600.0, 1e-6);
+        assert!((rev.q + fwd.q).abs() < 1e-12 * fwd.q.abs());
+        for &xi in &[0.0, 1e-3, 2.5e-3, 4.4e-3] {
+            assert!((rev.pressure_at(4.5e-3 - xi) - fwd.pressure_at(xi)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn closed_glottis_has_no_flow_and_piecewise_pressure() {
+        let (x, mut h) = channel();
+        h[30] = 1e-6; // closed at x = 3 mm
+        let sol = solve_flow(&params(true), &x, &h, 800.0, 0.0, 2e-6);
+        assert!(sol.closed);
+        assert_eq!(sol.q, 0.0);
+        assert_eq!(sol.pressure_at(1e-3), 800.0);
+        assert_eq!(sol.pressure_at(4e-3), 0.0);
+    }
+
+    #[test]
+    fn equal_pressures_give_no_flow() {
+        let (x, h) = channel();
+        let sol = solve_flow(&params(true), &x, &h, 300.0, 300.0, 1e-6);
+        assert_eq!(sol.q, 0.0);
+        assert_eq!(sol.pressure_at(2e-3), 300.0);
+    }
+}

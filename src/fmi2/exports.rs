@@ -1,0 +1,584 @@
+//! The 44 exported fmi2* functions. Each one is a few lines: NULL checks, the
+//! state-machine check, pointers to slices, then a call into `Instance` inside
+//! `catch_unwind`, so that no panic crosses the C boundary.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use super::instance::{CallResult, Instance, SavedState};
+use super::logger::Logger;
+use super::state_machine::{Call, State};
+use super::types::*;
+use super::uri::resource_dir;
+use crate::model_description::GUID;
+use libc::{c_char, c_int, size_t};
+use std::ffi::CStr;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+const ERROR: fmi2Status = Status::Error as fmi2Status;
+
+/// A C string as &str; NULL is `None`.
+unsafe fn opt_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        CStr::from_ptr(s).to_str().ok()
+    }
+}
+
+/// A C array as a slice; NULL is accepted only for n = 0.
+unsafe fn slice<'a, T>(p: *const T, n: size_t, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL but n = {n}"))
+    } else {
+        Ok(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(format!("{what} is NULL but n = {n}"))
+    } else {
+        Ok(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// The one wrapper of every instance function: NULL instance, call order,
+/// panics, and the status → state rule (an error moves the instance to Error).
+unsafe fn guard(
+    c: fmi2Component,
+    call: Call,
+    function: &str,
+    f: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    let Some(inst) = (c as *mut Instance).as_mut() else {
+        return ERROR;
+    };
+    if let Err(m) = inst.check(call, function) {
+        inst.logger.error(Status::Error, &m);
+        return ERROR;
+    }
+    inst.logger.call(|| function.to_string());
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(Ok(status)) => status as fmi2Status,
+        Ok(Err(m)) => {
+            inst.logger
+                .error(Status::Error, &format!("{function}: {m}"));
+            inst.state = State::Error;
+            ERROR
+        }
+        Err(p) => {
+            inst.state = State::Fatal;
+            inst.logger.error(
+                Status::Fatal,
+                &format!("{function}: internal error (panic): {}", panic_message(&*p)),
+            );
+            Status::Fatal as fmi2Status
+        }
+    }
+}
+
+fn unsupported(what: &str) -> CallResult {
+    Err(format!(
+        "{what} is not supported by this FMU (see modelDescription.xml)"
+    ))
+}
+
+// ---------------------------------------------------------------- common ---
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: size_t,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guard(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |inst| {
+        let cats = slice(categories, n, "categories")?
+            .iter()
+            .map(|&s| {
+                opt_str(s)
+                    .map(str::to_string)
+                    .ok_or("a category is NULL or not UTF-8".to_string())
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.logger.set_debug(on != FMI2_FALSE, &cats)?;
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let callbacks = functions.as_ref().copied();
+        let (log_cb, env) = callbacks.map_or((None, std::ptr::null_mut()), |f| {
+            (f.logger, f.component_environment)
+        });
+        let name = opt_str(instance_name).unwrap_or("");
+        let logger = Logger::new(log_cb, env, name, logging_on != FMI2_FALSE);
+        let fail = |m: String| {
+            logger.error(Status::Error, &format!("fmi2Instantiate: {m}"));
+            std::ptr::null_mut()
+        };
+        if instance_name.is_null() {
+            return fail("instanceName is NULL".into());
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return fail(format!(
+                "fmuType = {fmu_type}: only Co-Simulation (1) is supported"
+            ));
+        }
+        match opt_str(guid) {
+            Some(g) if g == GUID => {}
+            other => return fail(format!("GUID {other:?} does not match this FMU's {GUID}")),
+        }
+        let resources = match opt_str(resource_location) {
+            None => None,
+            Some(uri) => match resource_dir(uri) {
+                Ok(dir) => Some(dir),
+                Err(m) => {
+                    logger.error(
+                        Status::Warning,
+                        &format!("fmi2Instantiate: {m}; resources will not be found"),
+                    );
+                    None
+                }
+            },
+        };
+        Box::into_raw(Box::new(Instance::new(name, logger, resources))) as fmi2Component
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        drop(Box::from_raw(c as *mut Instance));
+    }));
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    guard(c, Call::SetupExperiment, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(start, (stop_defined != FMI2_FALSE).then_some(stop))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(
+        c,
+        Call::EnterInitializationMode,
+        "fmi2EnterInitializationMode",
+        |inst| inst.enter_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(
+        c,
+        Call::ExitInitializationMode,
+        "fmi2ExitInitializationMode",
+        |inst| inst.exit_initialization_mode(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guard(c, Call::Terminate, "fmi2Terminate", |inst| inst.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guard(c, Call::Reset, "fmi2Reset", |inst| inst.reset())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, Call::Get, "fmi2GetReal", |inst| {
+        inst.get_real(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    guard(c, Call::Get, "fmi2GetInteger", |inst| {
+        inst.get_integer(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guard(c, Call::Get, "fmi2GetBoolean", |inst| {
+        inst.get_boolean(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    guard(c, Call::Get, "fmi2GetString", |inst| {
+        let vrs = slice(vr, n, "vr")?;
+        let out = slice_mut(value, n, "value")?;
+        for (o, p) in out.iter_mut().zip(inst.get_string(vrs)?) {
+            *o = p;
+        }
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    guard(c, Call::Set, "fmi2SetReal", |inst| {
+        inst.set_real(slice(vr, n, "vr")?, slice(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    guard(c, Call::Set, "fmi2SetInteger", |inst| {
+        inst.set_integer(slice(vr, n, "vr")?, slice(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    guard(c, Call::Set, "fmi2SetBoolean", |inst| {
+        inst.set_boolean(slice(vr, n, "vr")?, slice(value, n, "value")?)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2String,
+) -> fmi2Status {
+    guard(c, Call::Set, "fmi2SetString", |inst| {
+        let values = slice(value, n, "value")?
+            .iter()
+            .map(|&s| {
+                opt_str(s)
+                    .map(str::to_string)
+                    .ok_or("a string is NULL or not UTF-8".to_string())
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        inst.set_string(slice(vr, n, "vr")?, &values)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2GetFMUstate", |inst| {
+        let out = state.as_mut().ok_or("FMUstate pointer is NULL")?;
+        // Reuse a state this instance made earlier by overwriting it, as the standard allows.
+        let existing = *out as *mut SavedState;
+        if !existing.is_null() && inst.owns(existing) {
+            inst.forget(existing);
+            drop(Box::from_raw(existing));
+        }
+        *out = Box::into_raw(inst.get_fmu_state()) as fmi2FMUstate;
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2SetFMUstate", |inst| {
+        let saved = state as *const SavedState;
+        if saved.is_null() || !inst.owns(saved) {
+            return Err("the FMUstate is NULL, freed, or not made by this instance".into());
+        }
+        inst.set_fmu_state(&*saved)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2FreeFMUstate", |inst| {
+        let Some(slot) = state.as_mut() else {
+            return Ok(Status::Ok);
+        };
+        let saved = *slot as *mut SavedState;
+        if saved.is_null() {
+            return Ok(Status::Ok);
+        }
+        if !inst.owns(saved) {
+            return Err("the FMUstate was not made by this instance or is already freed".into());
+        }
+        inst.forget(saved);
+        drop(Box::from_raw(saved));
+        *slot = std::ptr::null_mut();
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _size: *mut size_t,
+) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
+        unsupported("serializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _bytes: *mut fmi2Byte,
+    _size: size_t,
+) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
+        unsupported("serializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    _bytes: *const fmi2Byte,
+    _size: size_t,
+    _state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    guard(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
+        unsupported("serializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknown: *const fmi2ValueReference,
+    _n_unknown: size_t,
+    _known: *const fmi2ValueReference,
+    _n_known: size_t,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    guard(
+        c,
+        Call::DirectionalDerivative,
+        "fmi2GetDirectionalDerivative",
+        |_| unsupported("fmi2GetDirectionalDerivative"),
+    )
+}
+
+// -------------------------------------------------------- model exchange ---
+
+macro_rules! model_exchange_unsupported {
+    ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
+            $(let _ = $arg;)*
+            guard(c, Call::ModelExchange, stringify!($name), |_| unsupported("Model Exchange"))
+        }
+    )*};
+}
+
+model_exchange_unsupported! {
+    fmi2EnterEventMode();
+    fmi2NewDiscreteStates(info: *mut fmi2EventInfo);
+    fmi2EnterContinuousTimeMode();
+    fmi2CompletedIntegratorStep(no_set_prior: fmi2Boolean, enter_event: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
+    fmi2SetTime(time: fmi2Real);
+    fmi2SetContinuousStates(x: *const fmi2Real, nx: size_t);
+    fmi2GetDerivatives(dx: *mut fmi2Real, nx: size_t);
+    fmi2GetEventIndicators(z: *mut fmi2Real, nz: size_t);
+    fmi2GetContinuousStates(x: *mut fmi2Real, nx: size_t);
+    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: size_t);
+}
+
+// ---------------------------------------------------------- co-simulation ---
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: size_t,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    guard(
+        c,
+        Call::SetRealInputDerivatives,
+        "fmi2SetRealInputDerivatives",
+        |_| unsupported("input derivatives (canInterpolateInputs=false)"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: size_t,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    guard(
+        c,
+        Call::GetRealOutputDerivatives,
+        "fmi2GetRealOutputDerivatives",
+        |_| unsupported("output derivatives (maxOutputDerivativeOrder=0)"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    guard(c, Call::DoStep, "fmi2DoStep", |inst| inst.do_step(t, h))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    guard(c, Call::CancelStep, "fmi2CancelStep", |_| {
+        unsupported("asynchronous steps (canRunAsynchronuously=false)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _kind: c_int,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    guard(c, Call::Status, "fmi2GetStatus", |_| {
+        unsupported("fmi2GetStatus (steps are never asynchronous)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, Call::Status, "fmi2GetRealStatus", |inst| {
+        let out = value.as_mut().ok_or("value is NULL")?;
+        if kind != FMI2_LAST_SUCCESSFUL_TIME {
+            return Err(format!("status kind {kind} has no Real value; expected fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME})"));
+        }
+        *out = inst.last_successful_time();
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _kind: c_int,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    guard(c, Call::Status, "fmi2GetIntegerStatus", |_| {
+        unsupported("fmi2GetIntegerStatus (no Integer status kinds exist)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: c_int,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    guard(c, Call::Status, "fmi2GetBooleanStatus", |inst| {
+        let out = value.as_mut().ok_or("value is NULL")?;
+        if kind != FMI2_TERMINATED {
+            return Err(format!("status kind {kind} has no Boolean value; expected fmi2Terminated ({FMI2_TERMINATED})"));
+        }
+        *out = (inst.state == State::Terminated) as fmi2Boolean;
+        Ok(Status::Ok)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _kind: c_int,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    guard(c, Call::Status, "fmi2GetStringStatus", |_| {
+        unsupported("fmi2GetStringStatus (no pending asynchronous step)")
+    })
+}

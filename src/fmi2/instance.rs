@@ -1,0 +1,250 @@
+//! One FMU instance in safe Rust: the state machine's current state, the
+//! logger, and the simulation it drives. Exported functions convert pointers to
+//! slices and call these methods; errors come back as messages.
+
+use super::logger::Logger;
+use super::state_machine::{Call, State};
+use super::types::Status;
+use crate::model::{Simulation, Snapshot};
+use std::collections::HashSet;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+pub type CallResult = Result<Status, String>;
+
+/// What fmi2GetFMUstate saves: the simulation and the instance's own clock.
+pub struct SavedState {
+    snapshot: Snapshot,
+    state: State,
+    stop_time: Option<f64>,
+}
+
+pub struct Instance {
+    pub name: String,
+    pub logger: Logger,
+    pub state: State,
+    sim: Simulation,
+    stop_time: Option<f64>,
+    /// Backing store of strings handed out by fmi2GetString (valid until the next call).
+    strings: Vec<CString>,
+    /// Addresses of the FMU states this instance made and has not freed.
+    saved: HashSet<usize>,
+}
+
+/// Tolerance for comparing communication points [s].
+fn time_eps(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+impl Instance {
+    pub fn new(name: &str, logger: Logger, resource_dir: Option<PathBuf>) -> Self {
+        Self {
+            name: name.to_string(),
+            logger,
+            state: State::Instantiated,
+            sim: Simulation::new(resource_dir),
+            stop_time: None,
+            strings: Vec::new(),
+            saved: HashSet::new(),
+        }
+    }
+
+    /// Checks that `call` is legal now; the message names the function and state.
+    pub fn check(&self, call: Call, function: &str) -> Result<(), String> {
+        if call.is_allowed_in(self.state) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function}: Illegal call sequence: not allowed in state {:?}",
+                self.state
+            ))
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} must be finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!(
+                    "stopTime = {stop} must be finite and ≥ startTime = {start}"
+                ));
+            }
+        }
+        self.sim.set_start_time(start);
+        self.stop_time = stop;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.state = State::InitializationMode;
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.sim.initialize().map_err(|e| e.to_string())?;
+        self.logger.call(|| {
+            format!(
+                "initialized with {} free DOFs",
+                self.sim.n_dofs().unwrap_or(0)
+            )
+        });
+        self.state = State::StepComplete;
+        Ok(Status::Ok)
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.state = State::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> CallResult {
+        self.sim.reset();
+        self.stop_time = None;
+        self.state = State::Instantiated;
+        Ok(Status::Ok)
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let now = self.sim.time();
+        if !(t.is_finite() && (t - now).abs() <= time_eps(now)) {
+            return Err(format!(
+                "expected currentCommunicationPoint = {now} but was {t}"
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + time_eps(stop) {
+                return Err(format!(
+                    "the step to {} s passes stopTime = {stop} s",
+                    t + h
+                ));
+            }
+        }
+        // Step from the model's own time so that rounding in t cannot accumulate.
+        self.sim
+            .do_step(h)
+            .map_err(|e| format!("from t = {now} s: {e}; the state at t = {now} s is kept"))?;
+        Ok(Status::Ok)
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        for (v, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.sim.get_real(*v)?;
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        for (v, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.sim.get_integer(*v)?;
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        for (v, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.sim.get_boolean(*v)? as i32;
+        }
+        Ok(Status::Ok)
+    }
+
+    /// The strings stay alive in `self.strings` until the next call.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const libc::c_char>, String> {
+        self.strings.clear();
+        for v in vrs {
+            let s = self.sim.get_string(*v)?;
+            self.strings
+                .push(CString::new(s).map_err(|_| "string contains NUL".to_string())?);
+        }
+        Ok(self.strings.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    /// Applies all values or none: a rejected value leaves the instance as it was.
+    fn set_all<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        set: impl Fn(&mut Simulation, u32, T) -> Result<(), String>,
+    ) -> CallResult {
+        let before = self.sim.snapshot();
+        for (v, x) in vrs.iter().zip(values) {
+            if let Err(e) = set(&mut self.sim, *v, *x) {
+                let _ = self.sim.restore(&before);
+                return Err(e);
+            }
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.set_all(vrs, values, Simulation::set_real)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_all(vrs, values, Simulation::set_integer)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_all(vrs, values, |s, v, b| s.set_boolean(v, b != 0))
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult {
+        let before = self.sim.snapshot();
+        for (v, x) in vrs.iter().zip(values) {
+            if let Err(e) = self.sim.set_string(*v, x) {
+                let _ = self.sim.restore(&before);
+                return Err(e);
+            }
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_fmu_state(&mut self) -> Box<SavedState> {
+        let saved = Box::new(SavedState {
+            snapshot: self.sim.snapshot(),
+            state: self.state,
+            stop_time: self.stop_time,
+        });
+        self.saved.insert(&*saved as *const SavedState as usize);
+        saved
+    }
+
+    /// Whether `ptr` is a live state made by this instance.
+    pub fn owns(&self, ptr: *const SavedState) -> bool {
+        self.saved.contains(&(ptr as usize))
+    }
+
+    pub fn set_fmu_state(&mut self, saved: &SavedState) -> CallResult {
+        self.sim
+            .restore(&saved.snapshot)
+            .map_err(|e| e.to_string())?;
+        self.state = saved.state;
+        self.stop_time = saved.stop_time;
+        Ok(Status::Ok)
+    }
+
+    pub fn forget(&mut self, ptr: *const SavedState) {
+        self.saved.remove(&(ptr as usize));
+    }
+}
+
+impl Drop for Instance {
+    /// FMU states the master did not free die with their instance.
+    fn drop(&mut self) {
+        for ptr in self.saved.drain() {
+            // SAFETY: every address in `saved` came from Box::into_raw in
+            // fmi2GetFMUstate and is removed from the set when freed.
+            drop(unsafe { Box::from_raw(ptr as *mut SavedState) });
+        }
+    }
+}

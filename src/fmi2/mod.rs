@@ -1,0 +1,10 @@
+//! The FMI 2.0 C interface: the only module with `unsafe`. It is thin: C types,
+//! the call-order state machine, the logger, resource-URI parsing, an instance
+//! that forwards to `model::Simulation`, and the 44 exported functions.
+
+pub mod exports;
+pub mod instance;
+pub mod logger;
+pub mod state_machine;
+pub mod types;
+pub mod uri;

@@ -1,0 +1,63 @@
+//! Meshes of the fold: linear triangles of the coronal section (2D), with the
+//! node sets the model needs, and VTU output for ParaView.
+
+mod section_mesher;
+mod vtu;
+
+pub use section_mesher::{mesh_section, MeshError};
+pub use vtu::{write_vtu, VtuField};
+
+/// The three tissue layers of the body–cover model (thesis §2.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Layer {
+    Cover = 0,
+    Ligament = 1,
+    Body = 2,
+}
+
+/// A triangle mesh of one fold's coronal section, coordinates in metres.
+#[derive(Debug, Clone)]
+pub struct TriMesh {
+    pub nodes: Vec<[f64; 2]>,
+    /// Node indices, counter-clockwise.
+    pub triangles: Vec<[usize; 3]>,
+    /// The layer of each triangle; no triangle straddles two layers.
+    pub layers: Vec<Layer>,
+    /// Nodes on the lateral face y = depth (fixed to the thyroid cartilage).
+    pub fixed_nodes: Vec<usize>,
+    /// Nodes of the medial (wetted) surface, ordered inferior → superior.
+    pub medial_nodes: Vec<usize>,
+    /// A medial-surface node near the superior edge, whose motion is reported.
+    pub probe_node: usize,
+}
+
+impl TriMesh {
+    /// Twice the signed area of triangle `t` (positive when counter-clockwise).
+    pub fn twice_area(&self, t: usize) -> f64 {
+        let [a, b, c] = self.triangles[t].map(|i| self.nodes[i]);
+        (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+    }
+
+    /// The smallest interior angle of all triangles, in degrees.
+    pub fn min_angle_deg(&self) -> f64 {
+        let mut min = f64::INFINITY;
+        for tri in &self.triangles {
+            let p = tri.map(|i| self.nodes[i]);
+            for k in 0..3 {
+                let (o, a, b) = (p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+                let u = [a[0] - o[0], a[1] - o[1]];
+                let v = [b[0] - o[0], b[1] - o[1]];
+                let cos = (u[0] * v[0] + u[1] * v[1]) / (u[0].hypot(u[1]) * v[0].hypot(v[1]));
+                min = min.min(cos.clamp(-1.0, 1.0).acos().to_degrees());
+            }
+        }
+        min
+    }
+
+    /// Total area [m²].
+    pub fn area(&self) -> f64 {
+        (0..self.triangles.len())
+            .map(|t| 0.5 * self.twice_area(t))
+            .sum()
+    }
+}

@@ -1,0 +1,12 @@
+//! The vocal-fold model: parameters, one fold, the coupled pair, and a
+//! simulation run addressed by value reference.
+
+pub mod fold;
+pub mod glottis;
+pub mod pair;
+pub mod params;
+pub mod simulation;
+
+pub use pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};
+pub use params::{Parameters, LEFT, RIGHT};
+pub use simulation::{Simulation, Snapshot};

@@ -1,0 +1,297 @@
+//! A simulation run: parameters, inputs, the pair of folds and its state, with
+//! get/set by value reference. Both the FMI layer and the command-line program
+//! drive the model through this type, so their results are the same by
+//! construction.
+
+use super::pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};
+use super::params::{Parameters, LEFT, RIGHT};
+use crate::model_description::vr;
+use std::path::PathBuf;
+
+/// Largest |pressure| accepted as an input [Pa] (lung pressures stay below ~10 kPa).
+pub const MAX_ABS_PRESSURE: f64 = 1e5;
+
+struct Run {
+    pair: VocalFoldPair,
+    state: PairState,
+    outputs: Outputs,
+}
+
+/// Everything needed to put a simulation back where it was (FMU state).
+#[derive(Clone)]
+pub struct Snapshot {
+    params: Parameters,
+    inputs: Inputs,
+    initialized: bool,
+    state: Option<(PairState, Outputs)>,
+}
+
+pub struct Simulation {
+    pub params: Parameters,
+    pub inputs: Inputs,
+    resource_dir: Option<PathBuf>,
+    start_time: f64,
+    initialized: bool,
+    run: Option<Run>,
+}
+
+impl Simulation {
+    /// Default parameters and inputs (modelDescription.xml start values).
+    pub fn new(resource_dir: Option<PathBuf>) -> Self {
+        let mut sim = Self {
+            params: Parameters::default(),
+            inputs: Inputs {
+                p_sub: 0.0,
+                p_supra: 0.0,
+            },
+            resource_dir,
+            start_time: 0.0,
+            initialized: false,
+            run: None,
+        };
+        sim.reset();
+        sim
+    }
+
+    /// Back to the state after construction.
+    pub fn reset(&mut self) {
+        let start = |r| {
+            crate::model_description::VARIABLES
+                .iter()
+                .find(|v| v.vr == r)
+                .and_then(|v| v.start)
+                .map_or(0.0, |s| s.parse().unwrap_or(0.0))
+        };
+        self.params = Parameters::default();
+        self.inputs = Inputs {
+            p_sub: start(vr::P_SUB),
+            p_supra: start(vr::P_SUPRA),
+        };
+        self.initialized = false;
+        self.run = None;
+    }
+
+    pub fn set_start_time(&mut self, t0: f64) {
+        self.start_time = t0;
+        if !self.initialized {
+            self.run = None;
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.run.as_ref().map_or(self.start_time, |r| r.state.time)
+    }
+
+    pub fn is_initialized(&self) -> bool {
+        self.initialized
+    }
+
+    /// Number of free DOFs (both folds), once built.
+    pub fn n_dofs(&self) -> Option<usize> {
+        self.run.as_ref().map(|r| r.pair.n_dofs())
+    }
+
+    pub fn pair(&self) -> Option<&VocalFoldPair> {
+        self.run.as_ref().map(|r| &r.pair)
+    }
+
+    pub fn state(&self) -> Option<&PairState> {
+        self.run.as_ref().map(|r| &r.state)
+    }
+
+    fn build(&mut self) -> Result<&mut Run, ModelError> {
+        if self.run.is_none() {
+            let mut pair = VocalFoldPair::new(&self.params, self.resource_dir.as_deref())?;
+            let state = pair.initial_state(&self.inputs, self.start_time)?;
+            let outputs = pair.outputs(&state, &self.inputs);
+            self.run = Some(Run {
+                pair,
+                state,
+                outputs,
+            });
+        }
+        Ok(self.run.as_mut().expect("just built"))
+    }
+
+    /// Builds the model at rest under the current inputs (fmi2ExitInitializationMode).
+    pub fn initialize(&mut self) -> Result<(), ModelError> {
+        // The rest state depends on the inputs at the start: rebuild it with the final ones.
+        if let Some(run) = &mut self.run {
+            run.state = run.pair.initial_state(&self.inputs, self.start_time)?;
+            run.outputs = run.pair.outputs(&run.state, &self.inputs);
+        }
+        self.build()?;
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Advances by `h` seconds; on error the state is the one before the call.
+    pub fn do_step(&mut self, h: f64) -> Result<(), ModelError> {
+        let inputs = self.inputs;
+        let run = self
+            .run
+            .as_mut()
+            .filter(|_| self.initialized)
+            .ok_or_else(|| ModelError::Numerical("the model is not initialized".into()))?;
+        run.pair.advance(&mut run.state, &inputs, h)?;
+        run.outputs = run.pair.outputs(&run.state, &inputs);
+        Ok(())
+    }
+
+    pub fn outputs(&mut self) -> Result<Outputs, ModelError> {
+        Ok(self.build()?.outputs)
+    }
+
+    fn check_configurable(&self, what: &str) -> Result<(), String> {
+        if self.initialized {
+            return Err(format!(
+                "{what} is a fixed parameter; it cannot change after initialization"
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+        match r {
+            vr::P_SUB | vr::P_SUPRA => {
+                let name = if r == vr::P_SUB { "p_sub" } else { "p_supra" };
+                if !value.is_finite() || value.abs() > MAX_ABS_PRESSURE {
+                    return Err(format!("{name} = {value} Pa is not allowed; it must be a finite pressure with |{name}| ≤ {MAX_ABS_PRESSURE} Pa"));
+                }
+                if r == vr::P_SUB {
+                    self.inputs.p_sub = value;
+                } else {
+                    self.inputs.p_supra = value;
+                }
+                if !self.initialized {
+                    self.run = None;
+                }
+                Ok(())
+            }
+            _ if self.params.get_real(r).is_some() => {
+                self.check_configurable(
+                    crate::model_description::VARIABLES
+                        .iter()
+                        .find(|v| v.vr == r)
+                        .map_or("?", |v| v.name),
+                )?;
+                self.params.set_real(r, value).map_err(|e| e.0)?;
+                self.run = None;
+                Ok(())
+            }
+            _ => Err(format!(
+                "value reference {r} is not a settable Real variable"
+            )),
+        }
+    }
+
+    pub fn get_real(&mut self, r: u32) -> Result<f64, String> {
+        match r {
+            vr::P_SUB => return Ok(self.inputs.p_sub),
+            vr::P_SUPRA => return Ok(self.inputs.p_supra),
+            _ => {}
+        }
+        if let Some(v) = self.params.get_real(r) {
+            return Ok(v);
+        }
+        let o = self.outputs().map_err(|e| e.to_string())?;
+        Ok(match r {
+            vr::Q => o.q,
+            vr::A_MIN => o.a_min,
+            vr::GAP_MIN => o.gap_min,
+            vr::X_SEP => o.x_sep,
+            vr::LEFT_PROBE_UX => o.probe[LEFT][0],
+            vr::LEFT_PROBE_UY => o.probe[LEFT][1],
+            vr::RIGHT_PROBE_UX => o.probe[RIGHT][0],
+            vr::RIGHT_PROBE_UY => o.probe[RIGHT][1],
+            _ => return Err(format!("value reference {r} is not a Real variable")),
+        })
+    }
+
+    pub fn get_integer(&mut self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::N_CONTACT => Ok(self.outputs().map_err(|e| e.to_string())?.n_contact),
+            _ => Err(format!("value reference {r} is not an Integer variable")),
+        }
+    }
+
+    pub fn set_integer(&mut self, r: u32, _value: i32) -> Result<(), String> {
+        Err(format!(
+            "value reference {r} is not a settable Integer variable"
+        ))
+    }
+
+    pub fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
+        if let Some(b) = self.params.get_bool(r) {
+            return Ok(b);
+        }
+        match r {
+            vr::CLOSED => Ok(self.outputs().map_err(|e| e.to_string())?.closed),
+            _ => Err(format!("value reference {r} is not a Boolean variable")),
+        }
+    }
+
+    pub fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+        if self.params.get_bool(r).is_none() {
+            return Err(format!(
+                "value reference {r} is not a settable Boolean variable"
+            ));
+        }
+        self.check_configurable(if r == vr::AP_TERM {
+            "ap_term"
+        } else {
+            "viscous_loss"
+        })?;
+        self.params.set_bool(r, value).map_err(|e| e.0)?;
+        self.run = None;
+        Ok(())
+    }
+
+    pub fn get_string(&self, r: u32) -> Result<String, String> {
+        self.params
+            .get_string(r)
+            .map(str::to_string)
+            .ok_or_else(|| format!("value reference {r} is not a String variable"))
+    }
+
+    pub fn set_string(&mut self, r: u32, value: &str) -> Result<(), String> {
+        if self.params.get_string(r).is_none() {
+            return Err(format!(
+                "value reference {r} is not a settable String variable"
+            ));
+        }
+        self.check_configurable("profile_file")?;
+        self.params.set_string(r, value).map_err(|e| e.0)?;
+        self.run = None;
+        Ok(())
+    }
+
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            params: self.params.clone(),
+            inputs: self.inputs,
+            initialized: self.initialized,
+            state: self.run.as_ref().map(|r| (r.state.clone(), r.outputs)),
+        }
+    }
+
+    /// Restores a snapshot of this simulation (rebuilding the folds if its
+    /// parameters differ from the current ones).
+    pub fn restore(&mut self, snap: &Snapshot) -> Result<(), ModelError> {
+        if snap.params != self.params {
+            self.run = None;
+            self.params = snap.params.clone();
+        }
+        self.inputs = snap.inputs;
+        self.initialized = snap.initialized;
+        match &snap.state {
+            None => self.run = None,
+            Some((state, outputs)) => {
+                let run = self.build()?;
+                run.state = state.clone();
+                run.outputs = *outputs;
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,107 @@
+//! Sparse Cholesky (LLᵀ) on faer's low-level API: the symbolic analysis (AMD
+//! ordering, elimination tree) once per pattern, shared through an `Arc`; the
+//! numeric factor per matrix; solves with a work buffer allocated once.
+
+use crate::assembly::SymMatrix;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
+use faer::{Conj, MatMut, Par, Side};
+use std::fmt;
+use std::sync::Arc;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum CholeskyError {
+    /// The matrix is not positive definite (a pivot ≤ 0).
+    NotPositiveDefinite,
+    /// faer could not allocate or analyse the pattern.
+    Generic(String),
+}
+
+impl fmt::Display for CholeskyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CholeskyError::NotPositiveDefinite => write!(f, "the matrix is not positive definite"),
+            CholeskyError::Generic(m) => write!(f, "sparse Cholesky failed: {m}"),
+        }
+    }
+}
+impl std::error::Error for CholeskyError {}
+
+/// A numeric factorization A = L Lᵀ, immutable once made.
+pub struct SparseCholesky {
+    symbolic: Arc<SymbolicCholesky<usize>>,
+    l_values: Vec<f64>,
+}
+
+impl fmt::Debug for SparseCholesky {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "SparseCholesky {{ n: {}, nnz(L): {} }}",
+            self.symbolic.nrows(),
+            self.l_values.len()
+        )
+    }
+}
+
+impl SparseCholesky {
+    /// The symbolic analysis of `a`'s pattern (lower triangle is read).
+    pub fn analyse(a: &SymMatrix) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
+        factorize_symbolic_cholesky(
+            a.mat.symbolic(),
+            Side::Lower,
+            Default::default(),
+            Default::default(),
+        )
+        .map(Arc::new)
+        .map_err(|e| CholeskyError::Generic(format!("{e:?}")))
+    }
+
+    /// Factors `a`, which must have the pattern `symbolic` was made from.
+    pub fn factor(
+        symbolic: Arc<SymbolicCholesky<usize>>,
+        a: &SymMatrix,
+    ) -> Result<Self, CholeskyError> {
+        let mut l_values = vec![0.0; symbolic.len_val()];
+        let par = Par::Seq;
+        let mut buf = MemBuffer::try_new(
+            symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+        )
+        .map_err(|e| CholeskyError::Generic(format!("{e:?}")))?;
+        symbolic
+            .factorize_numeric_llt::<f64>(
+                &mut l_values,
+                a.mat.as_ref(),
+                Side::Lower,
+                LltRegularization::default(),
+                par,
+                MemStack::new(&mut buf),
+                Default::default(),
+            )
+            .map_err(|_| CholeskyError::NotPositiveDefinite)?;
+        Ok(Self { symbolic, l_values })
+    }
+
+    /// Number of stored entries of L.
+    pub fn nnz_l(&self) -> usize {
+        self.l_values.len()
+    }
+
+    /// Work buffer for `solve_in_place` with one right-hand side.
+    pub fn workspace(&self) -> MemBuffer {
+        MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq))
+    }
+
+    /// Solves A x = b in place; `work` comes from `workspace()`.
+    pub fn solve_in_place(&self, b: &mut [f64], work: &mut MemBuffer) {
+        let n = b.len();
+        let rhs = MatMut::from_column_major_slice_mut(b, n, 1);
+        LltRef::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
+            Conj::No,
+            rhs,
+            Par::Seq,
+            MemStack::new(work),
+        );
+    }
+}
