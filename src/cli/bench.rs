@@ -1,9 +1,95 @@
-//! `vocalfold bench`: the cost of one internal step at a given mesh.
+//! `vocalfold bench`: the cost of one internal step at a given mesh, with the
+//! share of its parts measured in the same process (timings are noisy; ratios
+//! between parts of one run are what to compare).
+
 use super::CliResult;
+use crate::model::{Inputs, Simulation};
+use crate::model_description::vr;
+use std::path::PathBuf;
+use std::time::Instant;
 
 #[derive(clap::Args)]
-pub struct BenchArgs {}
+pub struct BenchArgs {
+    /// Simulated time to step [s] (after 0.02 s of warm-up).
+    #[arg(long, default_value_t = 0.1)]
+    pub duration: f64,
+    /// Any variable as NAME=VALUE; repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// JSON report.
+    #[arg(long, default_value = "results/bench.json")]
+    pub out: PathBuf,
+}
 
-pub fn bench(_a: &BenchArgs) -> CliResult {
-    Err("not yet".into())
+pub fn bench(a: &BenchArgs) -> CliResult {
+    let mut sim = Simulation::new(None);
+    super::apply_settings(&mut sim, &a.set)?;
+    sim.initialize()?;
+    let dt = sim.params.dt;
+    sim.do_step(0.02)?; // warm-up: into the limit cycle, factor cached
+    let steps = (a.duration / dt).round().max(1.0) as usize;
+    let t = Instant::now();
+    for _ in 0..steps {
+        sim.do_step(dt)?;
+    }
+    let per_step = t.elapsed().as_secs_f64() / steps as f64;
+
+    // Parts of a step, timed alone on the same state: one fold's K̂ solve and the flow.
+    let inputs = Inputs {
+        p_sub: sim.get_real(vr::P_SUB)?,
+        p_supra: sim.get_real(vr::P_SUPRA)?,
+    };
+    let state = sim.state().expect("initialized").clone();
+    let mut pair = crate::model::VocalFoldPair::new(&sim.params, None)?;
+    let fold = &mut pair.folds[0];
+    let (_, factor) = fold.integrator.factor_for(dt)?;
+    let mut work = factor.workspace();
+    let mut rhs = state.folds[0].u.clone();
+    let reps = 2000;
+    let t = Instant::now();
+    for _ in 0..reps {
+        factor.solve_in_place(&mut rhs, &mut work);
+        std::hint::black_box(&mut rhs);
+    }
+    let solve = t.elapsed().as_secs_f64() / reps as f64;
+    let mut y = vec![0.0; rhs.len()];
+    let t = Instant::now();
+    for _ in 0..reps {
+        fold.integrator
+            .stiffness()
+            .mul_add(&state.folds[0].v, 1.0, &mut y);
+        std::hint::black_box(&mut y);
+    }
+    let matvec = t.elapsed().as_secs_f64() / reps as f64;
+    let t = Instant::now();
+    for _ in 0..reps {
+        std::hint::black_box(pair.flow(&state, &inputs));
+    }
+    let flow = t.elapsed().as_secs_f64() / reps as f64;
+
+    let dofs = sim.n_dofs().unwrap_or(0);
+    let nnz_l = factor.nnz_l();
+    let rtf = (1.0 / 44100.0) / per_step;
+    let report = serde_json::json!({
+        "dofs_total": dofs,
+        "dofs_per_fold": pair.folds[0].n_dofs(),
+        "nnz_K_per_fold": pair.folds[0].integrator.stiffness().values().len(),
+        "nnz_L_per_fold": nnz_l,
+        "dt_s": dt,
+        "steps_timed": steps,
+        "us_per_step": per_step * 1e6,
+        "real_time_factor_44k1": rtf,
+        "us_per_cholesky_solve_one_fold": solve * 1e6,
+        "us_per_K_matvec_one_fold": matvec * 1e6,
+        "us_per_flow_solve": flow * 1e6,
+        "share_of_step_in_solves": 2.0 * solve / per_step,
+        "share_of_step_in_matvecs": 4.0 * matvec / per_step,
+        "share_of_step_in_flow": flow / per_step,
+    });
+    if let Some(dir) = a.out.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    std::fs::write(&a.out, serde_json::to_string_pretty(&report)?)?;
+    println!("{}", serde_json::to_string_pretty(&report)?);
+    Ok(())
 }

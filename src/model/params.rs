@@ -255,7 +255,7 @@ mod tests {
     fn defaults_come_from_the_model_description() {
         let p = Parameters::default();
         assert_eq!(p.alpha_vc, 1.25);
-        assert_eq!(p.layers[0].e_p, 2041.0);
+        assert_eq!(p.layers[0].e_p, 1020.0); // calibrated: half of Alipour 2000
         assert_eq!(p.layers[2].g_z, 12000.0);
         assert!((p.dt - 1.0 / 44100.0).abs() < 1e-18);
         assert!(p.validate().is_ok());

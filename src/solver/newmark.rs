@@ -4,7 +4,7 @@
 //! damping C = α M + β_R K.
 //!
 //! K̂ = K + c₀ M + c₁ C depends on Δt only, so its factorization is cached and
-//! keyed by the exact Δt it was computed from; a new Δt gets a new factor.
+//! keyed by the Δt it was computed from; a new Δt gets a new factor.
 
 use super::{CholeskyError, SparseCholesky};
 use crate::assembly::SymMatrix;
@@ -17,6 +17,8 @@ pub const BETA: f64 = 0.25;
 pub const GAMMA: f64 = 0.5;
 /// Factorizations kept for distinct step sizes (the nominal Δt and one other).
 const CACHE_SIZE: usize = 2;
+/// Relative tolerance within which a step size counts as the cached one.
+const DT_MATCH: f64 = 1e-9;
 
 /// Rayleigh damping C = alpha M + beta K.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,7 +72,7 @@ pub struct Newmark {
     m: Arc<SymMatrix>,
     damping: Rayleigh,
     symbolic: Arc<SymbolicCholesky<usize>>,
-    cache: Vec<(u64, Arc<SparseCholesky>)>,
+    cache: Vec<(f64, Arc<SparseCholesky>)>,
     work: MemBuffer,
     rhs: Vec<f64>,
     tmp_m: Vec<f64>,
@@ -129,14 +131,20 @@ impl Newmark {
         &self.m
     }
 
-    /// The factor of K̂(Δt), computed on first use of this Δt.
-    pub fn factor_for(&mut self, dt: f64) -> Result<Arc<SparseCholesky>, NewmarkError> {
+    /// The factor of K̂(Δt) and the Δt it was computed for. A cached factor is
+    /// reused when Δt matches its own to 1e-9 relative (masters compute the same
+    /// step as t_{k+1} − t_k with different rounding each time); the step then
+    /// uses the cached Δt throughout, so factor and coefficients agree.
+    pub fn factor_for(&mut self, dt: f64) -> Result<(f64, Arc<SparseCholesky>), NewmarkError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(NewmarkError::BadStep(dt));
         }
-        let key = dt.to_bits();
-        if let Some((_, f)) = self.cache.iter().find(|(k, _)| *k == key) {
-            return Ok(f.clone());
+        if let Some((cached, f)) = self
+            .cache
+            .iter()
+            .find(|(c, _)| (c - dt).abs() <= DT_MATCH * dt)
+        {
+            return Ok((*cached, f.clone()));
         }
         let (c0, c1) = (1.0 / (BETA * dt * dt), GAMMA / (BETA * dt));
         let Rayleigh { alpha, beta } = self.damping;
@@ -147,8 +155,8 @@ impl Newmark {
         if self.cache.len() == CACHE_SIZE {
             self.cache.remove(CACHE_SIZE - 1);
         }
-        self.cache.insert(0, (key, f.clone()));
-        Ok(f)
+        self.cache.insert(0, (dt, f.clone()));
+        Ok((dt, f))
     }
 
     /// The state at rest under load F₀: q₀ = q̇₀ = 0, M q̈₀ = F₀ (thesis eq. 2.50).
@@ -172,7 +180,7 @@ impl Newmark {
         f_next: &[f64],
         dt: f64,
     ) -> Result<(), NewmarkError> {
-        let factor = self.factor_for(dt)?;
+        let (dt, factor) = self.factor_for(dt)?;
         let (b, g) = (BETA, GAMMA);
         let c0 = 1.0 / (b * dt * dt);
         let c1 = g / (b * dt);

@@ -1,0 +1,156 @@
+//! Newmark (β = 1/4, γ = 1/2) against known answers:
+//! 1. undamped, unforced, the discrete energy ½vᵀMv + ½uᵀKu is conserved (the
+//!    trapezoidal rule is exactly energy-conserving for linear systems) — on the
+//!    real fold matrices, 1000 steps;
+//! 2. second-order convergence on a damped oscillator with a closed-form
+//!    solution, u(t) = e^{−ζωt}(cos ω_d t + ζω/ω_d sin ω_d t).
+
+use nalgebra::SMatrix;
+use std::sync::Arc;
+use vocalfold::assembly::{DofMap, SparsePattern};
+use vocalfold::geometry::LayerProfile;
+use vocalfold::material::TransverselyIsotropic;
+use vocalfold::mesh::mesh_section;
+use vocalfold::model::fold::assemble_tri_matrices;
+use vocalfold::solver::{Newmark, NewmarkState, Rayleigh, SparseCholesky};
+
+#[test]
+fn undamped_unforced_newmark_conserves_energy_over_1000_steps() {
+    let profile = LayerProfile::default_profile();
+    let mesh = mesh_section(&profile, 4e-4).unwrap();
+    let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
+    let mats = [
+        TransverselyIsotropic {
+            e_p: 1020.0,
+            nu_p: 0.3,
+            e_z: 20e3,
+            nu_zp: 0.3,
+            g_z: 5e3,
+            rho: 1030.0,
+        },
+        TransverselyIsotropic {
+            e_p: 3306.0,
+            nu_p: 0.3,
+            e_z: 66e3,
+            nu_zp: 0.3,
+            g_z: 40e3,
+            rho: 1030.0,
+        },
+        TransverselyIsotropic {
+            e_p: 3990.0,
+            nu_p: 0.3,
+            e_z: 80e3,
+            nu_zp: 0.3,
+            g_z: 12e3,
+            rho: 1030.0,
+        },
+    ];
+    let (k, m) = assemble_tri_matrices(&mesh, &dofs, &mats, 0.014, true);
+    let n = k.n();
+    // A smooth initial displacement (lateral bulge of the medial region), at rest.
+    let u: Vec<f64> = (0..mesh.nodes.len())
+        .flat_map(|i| {
+            let [x, y] = mesh.nodes[i];
+            let w =
+                1e-4 * (std::f64::consts::PI * x / profile.thickness).sin() * (profile.depth - y)
+                    / profile.depth;
+            [0.3 * w, w]
+        })
+        .collect::<Vec<_>>();
+    let mut free = vec![0.0; n];
+    for node in 0..mesh.nodes.len() {
+        for c in 0..2 {
+            if let Some(e) = dofs.eq(node, c) {
+                free[e] = u[2 * node + c];
+            }
+        }
+    }
+    // a₀ = −M⁻¹ K u₀
+    let mut a = vec![0.0; n];
+    k.mul_add(&free, -1.0, &mut a);
+    let mf = SparseCholesky::factor(SparseCholesky::analyse(&m).unwrap(), &m).unwrap();
+    mf.solve_in_place(&mut a, &mut mf.workspace());
+    let mut s = NewmarkState {
+        u: free,
+        v: vec![0.0; n],
+        a,
+    };
+    let mut nm = Newmark::new(Arc::new(k), Arc::new(m), Rayleigh::NONE).unwrap();
+    let e0 = {
+        let (kin, pot) = nm.energies(&s);
+        kin + pot
+    };
+    let zero = vec![0.0; n];
+    let mut max_rel: f64 = 0.0;
+    let mut max_kinetic: f64 = 0.0;
+    for _ in 0..1000 {
+        nm.step(&mut s, &zero, 1.0 / 44100.0).unwrap();
+        let (kin, pot) = nm.energies(&s);
+        max_rel = max_rel.max(((kin + pot) - e0).abs() / e0);
+        max_kinetic = max_kinetic.max(kin);
+    }
+    assert!(max_rel < 1e-10, "relative energy drift {max_rel:e}");
+    assert!(
+        max_kinetic > 0.1 * e0,
+        "the fold really moved (kinetic energy reached {max_kinetic:e} of {e0:e})"
+    );
+}
+
+fn oscillator(omega: f64, zeta: f64, dt: f64, t_end: f64) -> f64 {
+    // One DOF: m = 1, k = ω²; C = α M with α = 2ζω.
+    let dofs = DofMap::new(1, 1, &[]);
+    let elems = [dofs.element_eqs::<1>(&[0])];
+    let pat = SparsePattern::new(&dofs, &elems);
+    let k = pat.assemble(&elems, |_| SMatrix::<f64, 1, 1>::new(omega * omega));
+    let m = pat.assemble(&elems, |_| SMatrix::<f64, 1, 1>::new(1.0));
+    let mut nm = Newmark::new(
+        Arc::new(k),
+        Arc::new(m),
+        Rayleigh {
+            alpha: 2.0 * zeta * omega,
+            beta: 0.0,
+        },
+    )
+    .unwrap();
+    let mut s = NewmarkState {
+        u: vec![1.0],
+        v: vec![0.0],
+        a: vec![-omega * omega],
+    };
+    let steps = (t_end / dt).round() as usize;
+    for _ in 0..steps {
+        nm.step(&mut s, &[0.0], dt).unwrap();
+    }
+    s.u[0]
+}
+
+#[test]
+fn newmark_converges_at_second_order_on_a_damped_oscillator() {
+    let (omega, zeta, t_end): (f64, f64, f64) = (2.0 * std::f64::consts::PI * 150.0, 0.05, 0.02);
+    let wd = omega * (1.0 - zeta * zeta).sqrt();
+    let exact = (-zeta * omega * t_end).exp()
+        * ((wd * t_end).cos() + zeta * omega / wd * (wd * t_end).sin());
+    let dts: Vec<f64> = [200.0, 400.0, 800.0, 1600.0]
+        .iter()
+        .map(|n| t_end / n)
+        .collect();
+    let errors: Vec<f64> = dts
+        .iter()
+        .map(|&dt| (oscillator(omega, zeta, dt, t_end) - exact).abs())
+        .collect();
+    // Least-squares slope of log error against log Δt.
+    let (lx, ly): (Vec<f64>, Vec<f64>) = dts
+        .iter()
+        .zip(&errors)
+        .map(|(d, e)| (d.ln(), e.ln()))
+        .unzip();
+    let (mx, my) = (lx.iter().sum::<f64>() / 4.0, ly.iter().sum::<f64>() / 4.0);
+    let rate = lx
+        .iter()
+        .zip(&ly)
+        .map(|(x, y)| (x - mx) * (y - my))
+        .sum::<f64>()
+        / lx.iter().map(|x| (x - mx).powi(2)).sum::<f64>();
+    assert!((rate - 2.0).abs() < 0.1, "rate {rate}, errors {errors:?}");
+    assert!(errors[3] < 1e-3, "finest error {}", errors[3]);
+}
