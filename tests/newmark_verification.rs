@@ -9,9 +9,9 @@ use nalgebra::SMatrix;
 use std::sync::Arc;
 use vocalfold::assembly::{DofMap, SparsePattern};
 use vocalfold::geometry::LayerProfile;
-use vocalfold::material::TransverselyIsotropic;
 use vocalfold::mesh::mesh_section;
 use vocalfold::model::fold::assemble_tri_matrices;
+use vocalfold::model::{Parameters, LEFT};
 use vocalfold::solver::{Newmark, NewmarkState, Rayleigh, SparseCholesky};
 
 #[test]
@@ -19,32 +19,8 @@ fn undamped_unforced_newmark_conserves_energy_over_1000_steps() {
     let profile = LayerProfile::default_profile();
     let mesh = mesh_section(&profile, 4e-4).unwrap();
     let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
-    let mats = [
-        TransverselyIsotropic {
-            e_p: 1020.0,
-            nu_p: 0.3,
-            e_z: 20e3,
-            nu_zp: 0.3,
-            g_z: 5e3,
-            rho: 1030.0,
-        },
-        TransverselyIsotropic {
-            e_p: 3306.0,
-            nu_p: 0.3,
-            e_z: 66e3,
-            nu_zp: 0.3,
-            g_z: 40e3,
-            rho: 1030.0,
-        },
-        TransverselyIsotropic {
-            e_p: 3990.0,
-            nu_p: 0.3,
-            e_z: 80e3,
-            nu_zp: 0.3,
-            g_z: 12e3,
-            rho: 1030.0,
-        },
-    ];
+    let defaults = Parameters::default();
+    let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
     let (k, m) = assemble_tri_matrices(&mesh, &dofs, &mats, 0.014, true);
     let n = k.n();
     // A smooth initial displacement (lateral bulge of the medial region), at rest.

@@ -6,41 +6,17 @@
 use std::collections::HashMap;
 use vocalfold::assembly::DofMap;
 use vocalfold::geometry::LayerProfile;
-use vocalfold::material::TransverselyIsotropic;
 use vocalfold::mesh::mesh_section;
 use vocalfold::model::fold::assemble_tri_matrices;
+use vocalfold::model::{Parameters, LEFT};
 
 #[test]
 fn linear_fields_are_in_equilibrium_at_interior_nodes() {
     let profile = LayerProfile::default_profile();
     let mesh = mesh_section(&profile, 3e-4).unwrap();
     let dofs = DofMap::new(mesh.nodes.len(), 2, &[]); // unconstrained
-    let mats = [
-        TransverselyIsotropic {
-            e_p: 2041.0,
-            nu_p: 0.3,
-            e_z: 40e3,
-            nu_zp: 0.3,
-            g_z: 10e3,
-            rho: 1030.0,
-        },
-        TransverselyIsotropic {
-            e_p: 3306.0,
-            nu_p: 0.3,
-            e_z: 66e3,
-            nu_zp: 0.3,
-            g_z: 40e3,
-            rho: 1030.0,
-        },
-        TransverselyIsotropic {
-            e_p: 3990.0,
-            nu_p: 0.3,
-            e_z: 80e3,
-            nu_zp: 0.3,
-            g_z: 12e3,
-            rho: 1030.0,
-        },
-    ];
+    let defaults = Parameters::default();
+    let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
     // One material for a single-material patch: a linear field is only in equilibrium
     // across an interface when the stress is continuous, i.e. the same material.
     let one = [mats[0]; 3];

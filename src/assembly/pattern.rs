@@ -32,6 +32,21 @@ impl SymMatrix {
             }
         }
     }
+    /// out ← out + A x + B y for B on the same pattern: one pass over the
+    /// shared indices (the Newmark right-hand side needs M·x + K·y every step).
+    pub fn mul_add_pair(&self, x: &[f64], other: &SymMatrix, y: &[f64], out: &mut [f64]) {
+        let sym = self.mat.symbolic();
+        let (ptr, rows) = (sym.col_ptr(), sym.row_idx());
+        let (va, vb) = (self.mat.val(), other.mat.val());
+        assert_eq!(va.len(), vb.len(), "matrices must share one pattern");
+        for j in 0..self.n() {
+            let (xj, yj) = (x[j], y[j]);
+            for k in ptr[j]..ptr[j + 1] {
+                out[rows[k]] += va[k] * xj + vb[k] * yj;
+            }
+        }
+    }
+
     /// xᵀ A x.
     pub fn quadratic_form(&self, x: &[f64]) -> f64 {
         let mut y = vec![0.0; self.n()];
@@ -149,5 +164,30 @@ mod tests {
         assert_eq!(dense[(0, 0)], 3.0);
         assert_eq!(dense[(0, 1)], -2.0);
         assert_eq!(dense[(1, 1)], 2.0);
+    }
+
+    #[test]
+    fn fused_product_equals_two_products() {
+        let dofs = DofMap::new(4, 1, &[]);
+        let elems: Vec<[Option<usize>; 2]> = [[0, 1], [1, 2], [2, 3]]
+            .iter()
+            .map(|n| dofs.element_eqs::<2>(n))
+            .collect();
+        let pat = SparsePattern::new(&dofs, &elems);
+        let a = pat.assemble(&elems, |e| {
+            SMatrix::<f64, 2, 2>::new(2.0, -1.0, -1.0, 2.0 + e as f64)
+        });
+        let b = pat.assemble(&elems, |e| {
+            SMatrix::<f64, 2, 2>::new(1.0, 0.5, 0.5, 1.0) * (e + 1) as f64
+        });
+        let (x, y) = ([1.0, -2.0, 0.5, 3.0], [0.3, 0.1, -1.0, 2.0]);
+        let mut fused = vec![0.0; 4];
+        a.mul_add_pair(&x, &b, &y, &mut fused);
+        let mut two = vec![0.0; 4];
+        a.mul_add(&x, 1.0, &mut two);
+        b.mul_add(&y, 1.0, &mut two);
+        for (f, t) in fused.iter().zip(&two) {
+            assert!((f - t).abs() < 1e-14);
+        }
     }
 }

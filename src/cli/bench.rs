@@ -80,10 +80,10 @@ pub fn bench(a: &BenchArgs) -> CliResult {
         "us_per_step": per_step * 1e6,
         "real_time_factor_44k1": rtf,
         "us_per_cholesky_solve_one_fold": solve * 1e6,
-        "us_per_K_matvec_one_fold": matvec * 1e6,
+        "us_per_fused_M_K_matvec_one_fold": matvec * 1e6,
         "us_per_flow_solve": flow * 1e6,
         "share_of_step_in_solves": 2.0 * solve / per_step,
-        "share_of_step_in_matvecs": 4.0 * matvec / per_step,
+        "share_of_step_in_matvecs": 2.0 * matvec / per_step,
         "share_of_step_in_flow": flow / per_step,
     });
     if let Some(dir) = a.out.parent() {

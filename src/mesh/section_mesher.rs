@@ -109,7 +109,7 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
     let mut triangles = Vec::with_capacity(2 * nx * ny);
     let mut layers = Vec::with_capacity(2 * nx * ny);
     for i in 0..nx {
-        for j in 0..ny {
+        for (j, &layer) in row_layer.iter().enumerate() {
             // Cell corners; x increases with i, y with j, so (a, b, c, d) is counter-clockwise
             // in the (x, y) plane when listed as a=(i,j), b=(i+1,j), c=(i+1,j+1), d=(i,j+1).
             let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
@@ -120,7 +120,7 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
             };
             for tri in pair {
                 triangles.push(tri);
-                layers.push(row_layer[j]);
+                layers.push(layer);
             }
         }
     }

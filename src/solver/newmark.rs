@@ -197,10 +197,8 @@ impl Newmark {
             self.tmp_m[i] = c0 * s.u[i] + c2 * s.v[i] + c3 * s.a[i] + alpha * w;
             self.tmp_k[i] = beta * w;
         }
-        self.m.mul_add(&self.tmp_m, 1.0, &mut self.rhs);
-        if beta != 0.0 {
-            self.k.mul_add(&self.tmp_k, 1.0, &mut self.rhs);
-        }
+        self.m
+            .mul_add_pair(&self.tmp_m, &self.k, &self.tmp_k, &mut self.rhs);
         factor.solve_in_place(&mut self.rhs, &mut self.work);
         for i in 0..self.n() {
             let u_new = self.rhs[i];

@@ -24,6 +24,18 @@ def slave(unpacked, **kw):
     return s, {v.name: v.valueReference for v in md.modelVariables}
 
 
+def initialized(unpacked, p_sub=None):
+    """An instance through instantiate, setup, initialization (optionally setting p_sub)."""
+    s, vr = slave(unpacked)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    if p_sub is not None:
+        s.setReal([vr['p_sub']], [p_sub])
+    s.exitInitializationMode()
+    return s, vr
+
+
 def test_do_step_before_initialization_is_an_illegal_call(unpacked):
     s, _ = slave(unpacked)
     s.instantiate()
@@ -41,11 +53,7 @@ def test_wrong_guid_gives_no_instance(unpacked):
 
 
 def test_null_arguments_are_errors_not_crashes(unpacked):
-    s, vr = slave(unpacked)
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialized(unpacked)
     lib = s.dll
     n = ctypes.c_size_t(1)
     # NULL value array with n = 1.
@@ -58,11 +66,7 @@ def test_null_arguments_are_errors_not_crashes(unpacked):
 
 
 def test_wrong_communication_point_is_rejected_and_state_kept(unpacked):
-    s, vr = slave(unpacked)
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialized(unpacked)
     s.doStep(0.0, 1e-3)
     q = s.getReal([vr['Q']])[0]
     with pytest.raises(FMICallException):
@@ -72,11 +76,7 @@ def test_wrong_communication_point_is_rejected_and_state_kept(unpacked):
 
 
 def test_fmu_state_rollback_repeats_a_step_exactly(unpacked):
-    s, vr = slave(unpacked)
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialized(unpacked)
     t, h = 0.0, 1e-3
     for _ in range(20):
         s.doStep(t, h)
@@ -95,14 +95,8 @@ def test_fmu_state_rollback_repeats_a_step_exactly(unpacked):
 
 
 def test_instances_are_independent(unpacked):
-    a, vr = slave(unpacked)
-    b, _ = slave(unpacked)
-    for s, p in ((a, 800.0), (b, 300.0)):
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.setReal([vr['p_sub']], [p])
-        s.exitInitializationMode()
+    a, vr = initialized(unpacked, p_sub=800.0)
+    b, _ = initialized(unpacked, p_sub=300.0)
     for k in range(10):
         a.doStep(k * 1e-3, 1e-3)
         b.doStep(k * 1e-3, 1e-3)
@@ -113,11 +107,7 @@ def test_instances_are_independent(unpacked):
 
 
 def test_parameters_are_fixed_after_initialization(unpacked):
-    s, vr = slave(unpacked)
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = initialized(unpacked)
     with pytest.raises(FMICallException):
         s.setReal([vr['gamma_sep']], [1.3])
     assert s.getReal([vr['gamma_sep']]) == [1.2]
