@@ -6,6 +6,8 @@
 pub struct DofMap {
     per_node: usize,
     map: Vec<Option<usize>>,
+    /// (node, component) of each free equation.
+    inverse: Vec<(usize, usize)>,
     n_free: usize,
 }
 
@@ -28,9 +30,16 @@ impl DofMap {
                 });
             }
         }
+        let mut inverse = vec![(0, 0); n_free];
+        for (k, e) in map.iter().enumerate() {
+            if let Some(e) = e {
+                inverse[*e] = (k / per_node, k % per_node);
+            }
+        }
         Self {
             per_node,
             map,
+            inverse,
             n_free,
         }
     }
@@ -44,6 +53,10 @@ impl DofMap {
     /// The free equation of component `c` of `node`, or None if fixed.
     pub fn eq(&self, node: usize, c: usize) -> Option<usize> {
         self.map[node * self.per_node + c]
+    }
+    /// The (node, component) of free equation `eq`.
+    pub fn dof_of(&self, eq: usize) -> (usize, usize) {
+        self.inverse[eq]
     }
     /// Equations of an element's DOFs in element order (node-major).
     pub fn element_eqs<const N: usize>(&self, nodes: &[usize]) -> [Option<usize>; N] {

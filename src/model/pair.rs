@@ -253,18 +253,25 @@ impl VocalFoldPair {
     fn check_bounded(&self, s: &PairState) -> Result<(), ModelError> {
         for (side, name) in [(LEFT, "left"), (RIGHT, "right")] {
             let st = &s.folds[side];
-            let worst = st.u.iter().chain(&st.v).chain(&st.a).fold(0.0f64, |m, v| {
-                if v.is_nan() {
-                    f64::INFINITY
+            let finite = st.u.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
+            let (eq, umax) = st.u.iter().enumerate().fold((0, 0.0f64), |(i, m), (k, v)| {
+                if v.abs() > m {
+                    (k, v.abs())
                 } else {
-                    m.max(v.abs())
+                    (i, m)
                 }
             });
-            let umax = st.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if !worst.is_finite() || umax > self.blowup_limit {
+            if !finite || umax > self.blowup_limit {
+                let fold = &self.folds[side];
+                let (node, comp) = fold.dofs.dof_of(eq);
+                let [x, y] = fold.mesh.nodes[node];
                 return Err(ModelError::Numerical(format!(
-                    "the {name} fold blew up at t = {:.6} s: max |u| = {umax:.3e} m (limit {:.3e} m, half the fold depth)",
-                    s.time, self.blowup_limit
+                    "the {name} fold blew up at t = {:.6} s: max |u| = {umax:.3e} m (limit {:.3e} m, half the fold depth) \
+                     in u_{} of node {node} at (x, y) = ({x:.3e}, {y:.3e}) m{}",
+                    s.time,
+                    self.blowup_limit,
+                    ["x", "y"][comp],
+                    if finite { "" } else { "; the state is not finite" }
                 )));
             }
         }
