@@ -2,7 +2,9 @@
 //! sparsity pattern built once, then values summed into it.
 
 mod dof_map;
+mod fold_matrices;
 mod pattern;
 
 pub use dof_map::DofMap;
+pub use fold_matrices::{tet_matrices, tri_matrices};
 pub use pattern::{SparsePattern, SymMatrix};

@@ -1,11 +1,13 @@
-//! Meshes of the fold: linear triangles of the coronal section (2D), with the
-//! node sets the model needs, and VTU output for ParaView.
+//! Meshes of the fold: linear triangles of the coronal section (2D), the section
+//! extruded into tetrahedra (3D), their node sets, and VTU output for ParaView.
 
+mod extrude;
 mod section_mesher;
 mod vtu;
 
+pub use extrude::{extrude, signed_volume, TetMesh};
 pub use section_mesher::{mesh_section, MeshError};
-pub use vtu::{write_vtu, VtuField};
+pub use vtu::{write_tet_vtu, write_vtu, VtuField};
 
 /// The three tissue layers of the body–cover model (thesis §2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

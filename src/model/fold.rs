@@ -1,11 +1,10 @@
 //! One vocal fold: its mesh, free-DOF numbering, global matrices and Newmark
 //! integrator, plus what the flow needs (the medial surface) and gives (forces).
 
-use crate::assembly::{DofMap, SparsePattern, SymMatrix};
-use crate::element::tri3;
+use crate::assembly::{tri_matrices, DofMap};
 use crate::geometry::LayerProfile;
 use crate::material::TransverselyIsotropic;
-use crate::mesh::{mesh_section, Layer, TriMesh};
+use crate::mesh::{mesh_section, TriMesh};
 use crate::solver::{Newmark, NewmarkError, NewmarkState, Rayleigh};
 use std::sync::Arc;
 
@@ -38,42 +37,6 @@ pub struct Fold {
     length: f64,
 }
 
-fn layer_index(l: Layer) -> usize {
-    l as usize
-}
-
-/// Global stiffness K and consistent mass M of a triangle mesh on one pattern.
-pub fn assemble_tri_matrices(
-    mesh: &TriMesh,
-    dofs: &DofMap,
-    materials: &[TransverselyIsotropic; 3],
-    length: f64,
-    ap_term: bool,
-) -> (SymMatrix, SymMatrix) {
-    let elems: Vec<[Option<usize>; 6]> = mesh
-        .triangles
-        .iter()
-        .map(|t| dofs.element_eqs::<6>(t))
-        .collect();
-    let pattern = SparsePattern::new(dofs, &elems);
-    let d: Vec<_> = materials.iter().map(|m| m.plane_strain()).collect();
-    let coords = |e: usize| mesh.triangles[e].map(|n| mesh.nodes[n]);
-    let ap = (std::f64::consts::PI / length).powi(2);
-    let k = pattern.assemble(&elems, |e| {
-        let l = layer_index(mesh.layers[e]);
-        let p = coords(e);
-        let mut ke = tri3::stiffness(&p, &d[l], length);
-        if ap_term {
-            ke += tri3::mass_shaped(&p, length) * (materials[l].g_z * ap);
-        }
-        ke
-    });
-    let m = pattern.assemble(&elems, |e| {
-        tri3::mass_shaped(&coords(e), length) * materials[layer_index(mesh.layers[e])].rho
-    });
-    (k, m)
-}
-
 impl Fold {
     pub fn build(spec: &FoldSpec) -> Result<Self, String> {
         for m in &spec.materials {
@@ -82,7 +45,7 @@ impl Fold {
         let mesh = mesh_section(spec.profile, spec.mesh_size).map_err(|e| e.to_string())?;
         let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
         let (k, m) =
-            assemble_tri_matrices(&mesh, &dofs, &spec.materials, spec.length, spec.ap_term);
+            tri_matrices(&mesh, &dofs, &spec.materials, spec.length, spec.ap_term);
         let integrator =
             Newmark::new(Arc::new(k), Arc::new(m), spec.damping).map_err(|e| e.to_string())?;
         let free = |n: usize, c: usize| {
