@@ -15,6 +15,7 @@ pub mod fmi2;
 pub mod geometry;
 pub mod material;
 pub mod mesh;
+pub mod modal;
 pub mod model;
 pub mod model_description;
 pub mod package;

@@ -26,6 +26,8 @@ enum Command {
     Mesh(cli::MeshArgs),
     /// Measure the cost of one internal time step.
     Bench(cli::BenchArgs),
+    /// Natural frequencies and mode shapes of one fold (2D or 3D).
+    Modal(cli::ModalArgs),
 }
 
 fn main() -> ExitCode {
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
         Command::Package(a) => cli::package(&a),
         Command::Mesh(a) => cli::mesh(&a),
         Command::Bench(a) => cli::bench(&a),
+        Command::Modal(a) => cli::modal(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

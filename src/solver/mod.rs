@@ -1,7 +1,9 @@
 //! Linear solvers and time integration.
 
 mod cholesky;
+mod modal;
 mod newmark;
 
 pub use cholesky::{CholeskyError, SparseCholesky};
+pub use modal::{dense_modes, lanczos_modes, lowest_modes, relative_residual, ModalError, Modes, DENSE_LIMIT};
 pub use newmark::{Newmark, NewmarkError, NewmarkState, Rayleigh};

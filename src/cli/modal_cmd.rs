@@ -1,0 +1,164 @@
+//! `vocalfold modal`: natural frequencies and mode shapes of one fold, 2D or 3D.
+
+use super::CliResult;
+use crate::assembly::SymMatrix;
+use crate::mesh::{write_tet_vtu, write_vtu, VtuField};
+use crate::modal::{fold_modes, plot_mode_outlines, Dim, FoldMesh, FoldModal, ModalSpec};
+use crate::model::pair::load_profile;
+use crate::model::{Simulation, LEFT};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct ModalArgs {
+    /// 2 (plane-strain section) or 3 (extruded fold).
+    #[arg(long, default_value_t = 3)]
+    pub dim: u8,
+    /// Number of modes.
+    #[arg(long, default_value_t = 4)]
+    pub modes: usize,
+    /// Section element size at the medial surface [m].
+    #[arg(long, default_value_t = 6e-4)]
+    pub mesh_size: f64,
+    /// Element length along z [m] (3D).
+    #[arg(long, default_value_t = 1.4e-3)]
+    pub z_size: f64,
+    /// 2D: without the anterior–posterior term.
+    #[arg(long)]
+    pub no_ap_term: bool,
+    /// Material and geometry parameters as NAME=VALUE (as `simulate --set`).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Output folder for modes.json, modes.vtu and modes.png.
+    #[arg(long, default_value = "results/modal")]
+    pub out_dir: PathBuf,
+    /// Also write K, M (Matrix Market) and the mesh for outside tools to DIR.
+    #[arg(long, value_name = "DIR")]
+    pub export_matrices: Option<PathBuf>,
+}
+
+/// The spec from the model's parameters (materials of the left fold, fold length).
+pub fn spec_from(sim: &Simulation, dim: Dim, mesh_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
+    let p = &sim.params;
+    ModalSpec {
+        dim,
+        section_size: mesh_size,
+        z_size,
+        materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
+        length: p.fold_length,
+        ap_term,
+    }
+}
+
+pub fn modal(a: &ModalArgs) -> CliResult {
+    let dim = match a.dim {
+        2 => Dim::Two,
+        3 => Dim::Three,
+        d => return Err(format!("--dim {d}: must be 2 or 3").into()),
+    };
+    let mut sim = Simulation::new(None);
+    super::apply_settings(&mut sim, &a.set)?;
+    let profile = load_profile(&sim.params.profile_file, None)?;
+    let spec = spec_from(&sim, dim, a.mesh_size, a.z_size, !a.no_ap_term);
+    let r = fold_modes(&profile, &spec, a.modes)?;
+    std::fs::create_dir_all(&a.out_dir)?;
+    let f = r.modes.frequencies_hz();
+    println!("{}D fold, {} DOFs, eigen-solution {:.3} s (assembly {:.3} s)", a.dim, r.dofs.n_free(), r.solve_seconds, r.assembly_seconds);
+    println!("mode  frequency [Hz]");
+    for (i, fi) in f.iter().enumerate() {
+        println!("{:4}  {:12.3}", i + 1, fi);
+    }
+    let json = serde_json::json!({
+        "dim": a.dim,
+        "dofs": r.dofs.n_free(),
+        "mesh_size_m": a.mesh_size,
+        "z_size_m": if dim == Dim::Three { Some(a.z_size) } else { None },
+        "ap_term": dim == Dim::Two && !a.no_ap_term,
+        "frequencies_hz": f,
+        "eigenvalues_rad2_per_s2": r.modes.eigenvalues,
+        "assembly_seconds": r.assembly_seconds,
+        "solve_seconds": r.solve_seconds,
+        "nnz_K": r.k.values().len(),
+    });
+    std::fs::write(a.out_dir.join("modes.json"), serde_json::to_string_pretty(&json)?)?;
+    write_shapes_vtu(&a.out_dir.join("modes.vtu"), &r)?;
+    let shapes: Vec<_> = (0..a.modes.min(4)).map(|i| r.mid_coronal_shape(i)).collect();
+    plot_mode_outlines(&a.out_dir.join("modes.png"), &r.section, &shapes)?;
+    if let Some(dir) = &a.export_matrices {
+        export_matrices(dir, &r)?;
+        println!("wrote K.mtx, M.mtx, nodes.csv, elements.csv, dofs.csv to {}", dir.display());
+    }
+    println!("wrote {}/modes.json, modes.vtu, modes.png", a.out_dir.display());
+    Ok(())
+}
+
+fn write_shapes_vtu(path: &Path, r: &FoldModal) -> std::io::Result<()> {
+    let shapes: Vec<Vec<f64>> = (0..r.modes.vectors.len()).map(|i| r.nodal_shape(i)).collect();
+    let names: Vec<String> = (0..shapes.len()).map(|i| format!("mode{}", i + 1)).collect();
+    let fields: Vec<VtuField> = shapes.iter().zip(&names).map(|(s, n)| VtuField { name: n, components: 3, values: s }).collect();
+    match &r.mesh {
+        FoldMesh::Two(m) => write_vtu(path, m, &fields),
+        FoldMesh::Three(m) => write_tet_vtu(path, m, &fields),
+    }
+}
+
+/// Matrix Market, symmetric, lower triangle, 1-based.
+fn write_mtx(path: &Path, a: &SymMatrix) -> std::io::Result<()> {
+    let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let sym = a.mat.symbolic();
+    let (ptr, rows, vals) = (sym.col_ptr(), sym.row_idx(), a.values());
+    let entries: Vec<(usize, usize, f64)> =
+        (0..a.n()).flat_map(|j| (ptr[j]..ptr[j + 1]).filter(move |&k| rows[k] >= j).map(move |k| (rows[k], j, vals[k]))).collect();
+    writeln!(w, "%%MatrixMarket matrix coordinate real symmetric")?;
+    writeln!(w, "% written by vocalfold; free DOFs only (see dofs.csv)")?;
+    writeln!(w, "{} {} {}", a.n(), a.n(), entries.len())?;
+    for (i, j, v) in entries {
+        writeln!(w, "{} {} {:.17e}", i + 1, j + 1, v)?;
+    }
+    w.flush()
+}
+
+fn export_matrices(dir: &Path, r: &FoldModal) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    write_mtx(&dir.join("K.mtx"), &r.k)?;
+    write_mtx(&dir.join("M.mtx"), &r.m)?;
+    let mut nodes = std::io::BufWriter::new(std::fs::File::create(dir.join("nodes.csv"))?);
+    let mut elems = std::io::BufWriter::new(std::fs::File::create(dir.join("elements.csv"))?);
+    match &r.mesh {
+        FoldMesh::Two(m) => {
+            writeln!(nodes, "x_m,y_m")?;
+            for p in &m.nodes {
+                writeln!(nodes, "{:e},{:e}", p[0], p[1])?;
+            }
+            writeln!(elems, "n0,n1,n2,layer")?;
+            for (t, l) in m.triangles.iter().zip(&m.layers) {
+                writeln!(elems, "{},{},{},{}", t[0], t[1], t[2], *l as i32)?;
+            }
+        }
+        FoldMesh::Three(m) => {
+            writeln!(nodes, "x_m,y_m,z_m")?;
+            for p in &m.nodes {
+                writeln!(nodes, "{:e},{:e},{:e}", p[0], p[1], p[2])?;
+            }
+            writeln!(elems, "n0,n1,n2,n3,layer")?;
+            for (t, l) in m.tets.iter().zip(&m.layers) {
+                writeln!(elems, "{},{},{},{},{}", t[0], t[1], t[2], t[3], *l as i32)?;
+            }
+        }
+    }
+    // Every nodal DOF and its equation (-1: fixed), so K and M map back to the mesh.
+    let mut dofs = std::io::BufWriter::new(std::fs::File::create(dir.join("dofs.csv"))?);
+    writeln!(dofs, "node,component,equation")?;
+    let n_nodes = match &r.mesh {
+        FoldMesh::Two(m) => m.nodes.len(),
+        FoldMesh::Three(m) => m.nodes.len(),
+    };
+    for n in 0..n_nodes {
+        for c in 0..r.dofs.per_node() {
+            writeln!(dofs, "{n},{c},{}", r.dofs.eq(n, c).map_or(-1, |e| e as i64))?;
+        }
+    }
+    nodes.flush()?;
+    elems.flush()?;
+    dofs.flush()
+}

@@ -1,0 +1,112 @@
+//! Modal analysis of one fold (thesis §2.5.2, §2.7.1): the 2D section (with or
+//! without the anterior–posterior term) or the 3D extruded fold, its lowest
+//! natural frequencies and M-normalised mode shapes.
+
+mod outline;
+
+pub use outline::{boundary_loop, plot_mode_outlines};
+
+use crate::assembly::{tet_matrices, tri_matrices, DofMap, SymMatrix};
+use crate::geometry::LayerProfile;
+use crate::material::TransverselyIsotropic;
+use crate::mesh::{extrude, mesh_section, TetMesh, TriMesh};
+use crate::solver::{lowest_modes, Modes};
+use std::time::Instant;
+
+/// 2D plane strain or 3D.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dim {
+    Two,
+    Three,
+}
+
+#[derive(Debug, Clone)]
+pub struct ModalSpec {
+    pub dim: Dim,
+    /// Section element size at the medial surface [m].
+    pub section_size: f64,
+    /// Element length along z [m] (3D only).
+    pub z_size: f64,
+    pub materials: [TransverselyIsotropic; 3],
+    /// Fold length L [m] (3D extrusion length, 2D thickness).
+    pub length: f64,
+    /// 2D only: add G_z (π/L)² ∫NᵀN dA.
+    pub ap_term: bool,
+}
+
+pub enum FoldMesh {
+    Two(TriMesh),
+    Three(TetMesh),
+}
+
+pub struct FoldModal {
+    pub mesh: FoldMesh,
+    /// The section the mesh was made from (3D: extruded).
+    pub section: TriMesh,
+    pub dofs: DofMap,
+    pub k: SymMatrix,
+    pub m: SymMatrix,
+    pub modes: Modes,
+    /// Wall-clock seconds of assembly and of the eigen-solution.
+    pub assembly_seconds: f64,
+    pub solve_seconds: f64,
+}
+
+/// Number of z-layers for element length `z_size`, even so that z = L/2 is a node level.
+pub fn z_layers(length: f64, z_size: f64) -> usize {
+    let n = (length / z_size).ceil().max(2.0) as usize;
+    n + n % 2
+}
+
+/// Meshes, assembles and solves for the lowest `count` modes.
+pub fn fold_modes(profile: &LayerProfile, spec: &ModalSpec, count: usize) -> Result<FoldModal, String> {
+    let t0 = Instant::now();
+    let section = mesh_section(profile, spec.section_size).map_err(|e| e.to_string())?;
+    let (mesh, dofs, (k, m)) = match spec.dim {
+        Dim::Two => {
+            let dofs = DofMap::new(section.nodes.len(), 2, &section.fixed_nodes);
+            let km = tri_matrices(&section, &dofs, &spec.materials, spec.length, spec.ap_term);
+            (FoldMesh::Two(section.clone()), dofs, km)
+        }
+        Dim::Three => {
+            if !(spec.z_size.is_finite() && spec.z_size > 0.0) {
+                return Err(format!("z_size = {} m must be > 0", spec.z_size));
+            }
+            let tets = extrude(&section, spec.length, z_layers(spec.length, spec.z_size));
+            let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
+            let km = tet_matrices(&tets, &dofs, &spec.materials);
+            (FoldMesh::Three(tets), dofs, km)
+        }
+    };
+    let assembly_seconds = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let modes = lowest_modes(&k, &m, count).map_err(|e| e.to_string())?;
+    let solve_seconds = t1.elapsed().as_secs_f64();
+    Ok(FoldModal { mesh, section, dofs, k, m, modes, assembly_seconds, solve_seconds })
+}
+
+impl FoldModal {
+    /// Mode `i` as a displacement per node (3 components; z = 0 in 2D), fixed DOFs 0.
+    pub fn nodal_shape(&self, i: usize) -> Vec<f64> {
+        let full = self.dofs.expand(&self.modes.vectors[i]);
+        match self.dofs.per_node() {
+            3 => full,
+            _ => full.chunks(2).flat_map(|c| [c[0], c[1], 0.0]).collect(),
+        }
+    }
+
+    /// Mode `i` on the mid-coronal plane (z = L/2 in 3D): (u_x, u_y) of each section node.
+    pub fn mid_coronal_shape(&self, i: usize) -> Vec<[f64; 2]> {
+        let shape = self.nodal_shape(i);
+        let level = match &self.mesh {
+            FoldMesh::Two(_) => 0,
+            FoldMesh::Three(t) => t.levels / 2,
+        };
+        (0..self.section.nodes.len())
+            .map(|n| {
+                let g = level * self.section.nodes.len() + n;
+                [shape[3 * g], shape[3 * g + 1]]
+            })
+            .collect()
+    }
+}

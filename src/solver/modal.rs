@@ -1,0 +1,234 @@
+//! Natural frequencies and mode shapes from K φ = ω² M φ (thesis eq. 2.8),
+//! symmetric generalized, lowest modes first, φ normalised so that φᵀ M φ = 1.
+//!
+//! * `lanczos_modes`: shift-invert Lanczos in the M-inner product on faer's
+//!   sparse Cholesky of K − σM, with full reorthogonalisation; the Krylov space
+//!   grows until every wanted Ritz pair has a small residual.
+//! * `dense_modes`: M = L Lᵀ (dense Cholesky), the standard problem
+//!   L⁻¹ K L⁻ᵀ y = λ y (faer's self-adjoint eigendecomposition), φ = L⁻ᵀ y:
+//!   for small problems and as the cross-check of the sparse path.
+
+use super::{CholeskyError, SparseCholesky};
+use crate::assembly::SymMatrix;
+use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
+use faer::{Mat, Par, Side};
+use std::fmt;
+
+/// Eigenpairs, ascending: λ = ω² [rad²/s²] and M-normalised vectors.
+#[derive(Debug, Clone)]
+pub struct Modes {
+    pub eigenvalues: Vec<f64>,
+    pub vectors: Vec<Vec<f64>>,
+}
+
+impl Modes {
+    /// f = √λ / 2π [Hz] (0 for λ ≤ 0: rigid-body modes).
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.eigenvalues.iter().map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)).collect()
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModalError {
+    /// More modes asked than the problem has.
+    TooManyModes { asked: usize, n: usize },
+    Factor(CholeskyError),
+    Dense(String),
+    /// The Krylov space reached its limit before the residuals fell below tolerance.
+    NotConverged { modes: usize, krylov: usize, worst_residual: f64 },
+}
+
+impl fmt::Display for ModalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModalError::TooManyModes { asked, n } => write!(f, "{asked} modes asked of a problem with {n} DOFs"),
+            ModalError::Factor(e) => write!(f, "K − σM: {e}"),
+            ModalError::Dense(m) => write!(f, "dense eigensolver: {m}"),
+            ModalError::NotConverged { modes, krylov, worst_residual } => write!(
+                f,
+                "Lanczos did not converge for {modes} modes with a Krylov space of {krylov}: worst relative residual {worst_residual:e}"
+            ),
+        }
+    }
+}
+impl std::error::Error for ModalError {}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// ‖K φ − λ M φ‖ / ‖K φ‖ (or / ‖M φ‖ for λ ≈ 0).
+pub fn relative_residual(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) -> f64 {
+    let (mut kp, mut mp) = (vec![0.0; phi.len()], vec![0.0; phi.len()]);
+    k.mul_add(phi, 1.0, &mut kp);
+    m.mul_add(phi, 1.0, &mut mp);
+    let r: f64 = kp.iter().zip(&mp).map(|(a, b)| (a - lambda * b).powi(2)).sum::<f64>().sqrt();
+    let scale = dot(&kp, &kp).sqrt().max(lambda.abs() * dot(&mp, &mp).sqrt());
+    r / scale.max(f64::MIN_POSITIVE)
+}
+
+/// Lowest `count` modes by dense generalized eigendecomposition.
+pub fn dense_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, ModalError> {
+    let n = k.n();
+    if count > n {
+        return Err(ModalError::TooManyModes { asked: count, n });
+    }
+    let (kd, md) = (k.mat.to_dense(), m.mat.to_dense());
+    let llt = md.llt(Side::Lower).map_err(|e| ModalError::Dense(format!("M is not positive definite: {e:?}")))?;
+    let l = llt.L();
+    // C = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ since K is symmetric.
+    let mut x = kd.clone();
+    solve_lower_triangular_in_place(l, x.as_mut(), Par::Seq);
+    let mut c: Mat<f64> = x.transpose().to_owned();
+    solve_lower_triangular_in_place(l, c.as_mut(), Par::Seq);
+    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+    let evd = c.self_adjoint_eigen(Side::Lower).map_err(|e| ModalError::Dense(format!("{e:?}")))?;
+    let (s, u) = (evd.S().column_vector(), evd.U());
+    let mut y = u.subcols(0, count).to_owned();
+    solve_upper_triangular_in_place(l.transpose(), y.as_mut(), Par::Seq);
+    Ok(Modes {
+        eigenvalues: (0..count).map(|i| s[i]).collect(),
+        vectors: (0..count).map(|j| (0..n).map(|i| y[(i, j)]).collect()).collect(),
+    })
+}
+
+/// Relative residual below which a Ritz pair counts as converged.
+const TOLERANCE: f64 = 1e-10;
+/// Largest Krylov space tried.
+const MAX_KRYLOV: usize = 800;
+
+/// Lowest `count` modes above the shift σ [rad²/s²] (σ < 0 when K is singular)
+/// by shift-invert Lanczos.
+pub fn lanczos_modes(k: &SymMatrix, m: &SymMatrix, count: usize, shift: f64) -> Result<Modes, ModalError> {
+    let n = k.n();
+    if count > n {
+        return Err(ModalError::TooManyModes { asked: count, n });
+    }
+    let shifted = if shift == 0.0 { k.clone() } else { SymMatrix::combine(&[(1.0, k), (-shift, m)]) };
+    let factor = SparseCholesky::factor(SparseCholesky::analyse(&shifted).map_err(ModalError::Factor)?, &shifted)
+        .map_err(ModalError::Factor)?;
+    let mut work = factor.workspace();
+    let mut krylov = (2 * count + 20).max(40).min(n);
+    loop {
+        match lanczos_run(k, m, &factor, &mut work, count, shift, krylov)? {
+            Ok(modes) => return Ok(modes),
+            Err(worst) if krylov >= n.min(MAX_KRYLOV) => {
+                return Err(ModalError::NotConverged { modes: count, krylov, worst_residual: worst })
+            }
+            Err(_) => krylov = (2 * krylov).min(n).min(MAX_KRYLOV),
+        }
+    }
+}
+
+/// One Lanczos run with a Krylov space of `steps`: the modes, or the worst residual.
+#[allow(clippy::too_many_arguments)]
+fn lanczos_run(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    factor: &SparseCholesky,
+    work: &mut faer::dyn_stack::MemBuffer,
+    count: usize,
+    shift: f64,
+    steps: usize,
+) -> Result<Result<Modes, f64>, ModalError> {
+    let n = k.n();
+    let m_times = |x: &[f64]| {
+        let mut y = vec![0.0; n];
+        m.mul_add(x, 1.0, &mut y);
+        y
+    };
+    // A deterministic start vector (an LCG), passed once through the operator so
+    // that it lies in the range of (K − σM)⁻¹ M.
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut v: Vec<f64> = (0..n)
+        .map(|_| {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect();
+    let mut mv = m_times(&v);
+    factor.solve_in_place(&mut mv, work);
+    v = mv;
+    let mut mv = m_times(&v);
+    let norm = dot(&v, &mv).sqrt();
+    v.iter_mut().for_each(|x| *x /= norm);
+    mv.iter_mut().for_each(|x| *x /= norm);
+
+    let (mut q, mut mq) = (vec![v], vec![mv]);
+    let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
+    for j in 0..steps {
+        let mut w = mq[j].clone();
+        factor.solve_in_place(&mut w, work);
+        let a = dot(&w, &mq[j]);
+        alpha.push(a);
+        for (i, qi) in q.iter().enumerate() {
+            let c = if i == j { a } else if i + 1 == j { beta[i] } else { 0.0 };
+            if c != 0.0 {
+                w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        // Full reorthogonalisation, twice ("twice is enough").
+        for _ in 0..2 {
+            for (qi, mqi) in q.iter().zip(&mq) {
+                let c = dot(&w, mqi);
+                w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        if j + 1 == steps {
+            break;
+        }
+        let mw = m_times(&w);
+        let b = dot(&w, &mw).max(0.0).sqrt();
+        if b <= 1e-14 * a.abs() {
+            break; // invariant subspace: the Ritz values are exact
+        }
+        beta.push(b);
+        q.push(w.iter().map(|x| x / b).collect());
+        mq.push(mw.iter().map(|x| x / b).collect());
+    }
+    let s = alpha.len();
+    if s < count {
+        return Err(ModalError::TooManyModes { asked: count, n: s });
+    }
+    let t = nalgebra::DMatrix::from_fn(s, s, |i, j| {
+        if i == j {
+            alpha[i]
+        } else if i + 1 == j {
+            beta[i]
+        } else if j + 1 == i {
+            beta[j]
+        } else {
+            0.0
+        }
+    });
+    let eig = t.symmetric_eigen();
+    let mut order: Vec<usize> = (0..s).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a])); // largest θ first
+    let mut modes = Modes { eigenvalues: Vec::with_capacity(count), vectors: Vec::with_capacity(count) };
+    let mut worst: f64 = 0.0;
+    for &i in order.iter().take(count) {
+        let theta = eig.eigenvalues[i];
+        let lambda = shift + 1.0 / theta;
+        let mut x = vec![0.0; n];
+        for (c, qc) in q.iter().enumerate().take(s) {
+            let sc = eig.eigenvectors[(c, i)];
+            x.iter_mut().zip(qc).for_each(|(xi, qi)| *xi += sc * qi);
+        }
+        worst = worst.max(relative_residual(k, m, lambda, &x));
+        modes.eigenvalues.push(lambda);
+        modes.vectors.push(x);
+    }
+    Ok(if worst <= TOLERANCE { Ok(modes) } else { Err(worst) })
+}
+
+/// The lowest `count` modes: dense up to `DENSE_LIMIT` DOFs, Lanczos above.
+pub fn lowest_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, ModalError> {
+    if k.n() <= DENSE_LIMIT {
+        dense_modes(k, m, count)
+    } else {
+        lanczos_modes(k, m, count, 0.0)
+    }
+}
+
+/// Problems up to this many DOFs use the dense path.
+pub const DENSE_LIMIT: usize = 600;
