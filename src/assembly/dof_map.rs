@@ -18,24 +18,28 @@ impl DofMap {
         for &n in fixed_nodes {
             fixed[n] = true;
         }
+        Self::with_fixed(n_nodes, per_node, |node, _| fixed[node])
+    }
+
+    /// Component `c` of `node` is fixed where `is_fixed(node, c)`.
+    pub fn with_fixed(
+        n_nodes: usize,
+        per_node: usize,
+        is_fixed: impl Fn(usize, usize) -> bool,
+    ) -> Self {
         let mut map = Vec::with_capacity(n_nodes * per_node);
-        let mut n_free = 0;
-        for is_fixed in fixed {
-            for _ in 0..per_node {
-                map.push(if is_fixed {
+        let mut inverse = Vec::new();
+        for node in 0..n_nodes {
+            for c in 0..per_node {
+                map.push(if is_fixed(node, c) {
                     None
                 } else {
-                    n_free += 1;
-                    Some(n_free - 1)
+                    inverse.push((node, c));
+                    Some(inverse.len() - 1)
                 });
             }
         }
-        let mut inverse = vec![(0, 0); n_free];
-        for (k, e) in map.iter().enumerate() {
-            if let Some(e) = e {
-                inverse[*e] = (k / per_node, k % per_node);
-            }
-        }
+        let n_free = inverse.len();
         Self {
             per_node,
             map,

@@ -15,7 +15,11 @@ pub fn tri_matrices(
     length: f64,
     ap_term: bool,
 ) -> (SymMatrix, SymMatrix) {
-    let elems: Vec<[Option<usize>; 6]> = mesh.triangles.iter().map(|t| dofs.element_eqs::<6>(t)).collect();
+    let elems: Vec<[Option<usize>; 6]> = mesh
+        .triangles
+        .iter()
+        .map(|t| dofs.element_eqs::<6>(t))
+        .collect();
     let pattern = SparsePattern::new(dofs, &elems);
     let d: Vec<_> = materials.iter().map(|m| m.plane_strain()).collect();
     let coords = |e: usize| mesh.triangles[e].map(|n| mesh.nodes[n]);
@@ -29,17 +33,31 @@ pub fn tri_matrices(
         }
         ke
     });
-    let m = pattern.assemble(&elems, |e| tri3::mass_shaped(&coords(e), length) * materials[mesh.layers[e] as usize].rho);
+    let m = pattern.assemble(&elems, |e| {
+        tri3::mass_shaped(&coords(e), length) * materials[mesh.layers[e] as usize].rho
+    });
     (k, m)
 }
 
 /// 3D: Bᵀ D B V with the transversely isotropic D of each tetrahedron's layer.
-pub fn tet_matrices(mesh: &TetMesh, dofs: &DofMap, materials: &[TransverselyIsotropic; 3]) -> (SymMatrix, SymMatrix) {
-    let elems: Vec<[Option<usize>; 12]> = mesh.tets.iter().map(|t| dofs.element_eqs::<12>(t)).collect();
+pub fn tet_matrices(
+    mesh: &TetMesh,
+    dofs: &DofMap,
+    materials: &[TransverselyIsotropic; 3],
+) -> (SymMatrix, SymMatrix) {
+    let elems: Vec<[Option<usize>; 12]> = mesh
+        .tets
+        .iter()
+        .map(|t| dofs.element_eqs::<12>(t))
+        .collect();
     let pattern = SparsePattern::new(dofs, &elems);
     let d: Vec<_> = materials.iter().map(|m| m.stiffness_3d()).collect();
     let coords = |e: usize| mesh.tets[e].map(|n| mesh.nodes[n]);
-    let k = pattern.assemble(&elems, |e| tet4::stiffness(&coords(e), &d[mesh.layers[e] as usize]));
-    let m = pattern.assemble(&elems, |e| tet4::mass_shaped(&coords(e)) * materials[mesh.layers[e] as usize].rho);
+    let k = pattern.assemble(&elems, |e| {
+        tet4::stiffness(&coords(e), &d[mesh.layers[e] as usize])
+    });
+    let m = pattern.assemble(&elems, |e| {
+        tet4::mass_shaped(&coords(e)) * materials[mesh.layers[e] as usize].rho
+    });
     (k, m)
 }

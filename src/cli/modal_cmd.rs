@@ -38,7 +38,13 @@ pub struct ModalArgs {
 }
 
 /// The spec from the model's parameters (materials of the left fold, fold length).
-pub fn spec_from(sim: &Simulation, dim: Dim, mesh_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
+pub fn spec_from(
+    sim: &Simulation,
+    dim: Dim,
+    mesh_size: f64,
+    z_size: f64,
+    ap_term: bool,
+) -> ModalSpec {
     let p = &sim.params;
     ModalSpec {
         dim,
@@ -63,7 +69,13 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     let r = fold_modes(&profile, &spec, a.modes)?;
     std::fs::create_dir_all(&a.out_dir)?;
     let f = r.modes.frequencies_hz();
-    println!("{}D fold, {} DOFs, eigen-solution {:.3} s (assembly {:.3} s)", a.dim, r.dofs.n_free(), r.solve_seconds, r.assembly_seconds);
+    println!(
+        "{}D fold, {} DOFs, eigen-solution {:.3} s (assembly {:.3} s)",
+        a.dim,
+        r.dofs.n_free(),
+        r.solve_seconds,
+        r.assembly_seconds
+    );
     println!("mode  frequency [Hz]");
     for (i, fi) in f.iter().enumerate() {
         println!("{:4}  {:12.3}", i + 1, fi);
@@ -80,22 +92,45 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         "solve_seconds": r.solve_seconds,
         "nnz_K": r.k.values().len(),
     });
-    std::fs::write(a.out_dir.join("modes.json"), serde_json::to_string_pretty(&json)?)?;
+    std::fs::write(
+        a.out_dir.join("modes.json"),
+        serde_json::to_string_pretty(&json)?,
+    )?;
     write_shapes_vtu(&a.out_dir.join("modes.vtu"), &r)?;
-    let shapes: Vec<_> = (0..a.modes.min(4)).map(|i| r.mid_coronal_shape(i)).collect();
+    let shapes: Vec<_> = (0..a.modes.min(4))
+        .map(|i| r.mid_coronal_shape(i))
+        .collect();
     plot_mode_outlines(&a.out_dir.join("modes.png"), &r.section, &shapes)?;
     if let Some(dir) = &a.export_matrices {
         export_matrices(dir, &r)?;
-        println!("wrote K.mtx, M.mtx, nodes.csv, elements.csv, dofs.csv to {}", dir.display());
+        println!(
+            "wrote K.mtx, M.mtx, nodes.csv, elements.csv, dofs.csv to {}",
+            dir.display()
+        );
     }
-    println!("wrote {}/modes.json, modes.vtu, modes.png", a.out_dir.display());
+    println!(
+        "wrote {}/modes.json, modes.vtu, modes.png",
+        a.out_dir.display()
+    );
     Ok(())
 }
 
 fn write_shapes_vtu(path: &Path, r: &FoldModal) -> std::io::Result<()> {
-    let shapes: Vec<Vec<f64>> = (0..r.modes.vectors.len()).map(|i| r.nodal_shape(i)).collect();
-    let names: Vec<String> = (0..shapes.len()).map(|i| format!("mode{}", i + 1)).collect();
-    let fields: Vec<VtuField> = shapes.iter().zip(&names).map(|(s, n)| VtuField { name: n, components: 3, values: s }).collect();
+    let shapes: Vec<Vec<f64>> = (0..r.modes.vectors.len())
+        .map(|i| r.nodal_shape(i))
+        .collect();
+    let names: Vec<String> = (0..shapes.len())
+        .map(|i| format!("mode{}", i + 1))
+        .collect();
+    let fields: Vec<VtuField> = shapes
+        .iter()
+        .zip(&names)
+        .map(|(s, n)| VtuField {
+            name: n,
+            components: 3,
+            values: s,
+        })
+        .collect();
     match &r.mesh {
         FoldMesh::Two(m) => write_vtu(path, m, &fields),
         FoldMesh::Three(m) => write_tet_vtu(path, m, &fields),
@@ -107,8 +142,13 @@ fn write_mtx(path: &Path, a: &SymMatrix) -> std::io::Result<()> {
     let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
     let sym = a.mat.symbolic();
     let (ptr, rows, vals) = (sym.col_ptr(), sym.row_idx(), a.values());
-    let entries: Vec<(usize, usize, f64)> =
-        (0..a.n()).flat_map(|j| (ptr[j]..ptr[j + 1]).filter(move |&k| rows[k] >= j).map(move |k| (rows[k], j, vals[k]))).collect();
+    let entries: Vec<(usize, usize, f64)> = (0..a.n())
+        .flat_map(|j| {
+            (ptr[j]..ptr[j + 1])
+                .filter(move |&k| rows[k] >= j)
+                .map(move |k| (rows[k], j, vals[k]))
+        })
+        .collect();
     writeln!(w, "%%MatrixMarket matrix coordinate real symmetric")?;
     writeln!(w, "% written by vocalfold; free DOFs only (see dofs.csv)")?;
     writeln!(w, "{} {} {}", a.n(), a.n(), entries.len())?;

@@ -41,7 +41,15 @@ pub fn stiffness(p: &[[f64; 3]; 4], D: &Matrix6<f64>) -> Mat12 {
 pub fn mass_shaped(p: &[[f64; 3]; 4]) -> Mat12 {
     let (_, v) = strain_displacement(p);
     let f = v.abs() / 20.0;
-    Mat12::from_fn(|r, c| if r % 3 != c % 3 { 0.0 } else if r / 3 == c / 3 { 2.0 * f } else { f })
+    Mat12::from_fn(|r, c| {
+        if r % 3 != c % 3 {
+            0.0
+        } else if r / 3 == c / 3 {
+            2.0 * f
+        } else {
+            f
+        }
+    })
 }
 
 #[cfg(test)]
@@ -50,11 +58,24 @@ mod tests {
     use crate::material::TransverselyIsotropic;
     use nalgebra::SVector;
 
-    const TET: [[f64; 3]; 4] = [[0.1, 0.0, 0.2], [1.2, 0.1, 0.0], [0.3, 1.1, 0.1], [0.2, 0.3, 0.9]];
+    const TET: [[f64; 3]; 4] = [
+        [0.1, 0.0, 0.2],
+        [1.2, 0.1, 0.0],
+        [0.3, 1.1, 0.1],
+        [0.2, 0.3, 0.9],
+    ];
 
     #[test]
     fn six_rigid_modes_and_six_deformation_modes() {
-        let d = TransverselyIsotropic { e_p: 2e3, nu_p: 0.3, e_z: 40e3, nu_zp: 0.3, g_z: 10e3, rho: 1030.0 }.stiffness_3d();
+        let d = TransverselyIsotropic {
+            e_p: 2e3,
+            nu_p: 0.3,
+            e_z: 40e3,
+            nu_zp: 0.3,
+            g_z: 10e3,
+            rho: 1030.0,
+        }
+        .stiffness_3d();
         let k = stiffness(&TET, &d);
         let eig = k.symmetric_eigen().eigenvalues;
         let positive = eig.iter().filter(|&&e| e > 1e-9 * k.norm()).count();
@@ -63,10 +84,18 @@ mod tests {
         for axis in 0..3 {
             let q = SVector::<f64, 12>::from_fn(|i, _| {
                 let (n, c) = (i / 3, i % 3);
-                let w = [(axis == 0) as i32 as f64, (axis == 1) as i32 as f64, (axis == 2) as i32 as f64];
+                let w = [
+                    (axis == 0) as i32 as f64,
+                    (axis == 1) as i32 as f64,
+                    (axis == 2) as i32 as f64,
+                ];
                 let x = TET[n];
                 // u = ω × x
-                [w[1] * x[2] - w[2] * x[1], w[2] * x[0] - w[0] * x[2], w[0] * x[1] - w[1] * x[0]][c]
+                [
+                    w[1] * x[2] - w[2] * x[1],
+                    w[2] * x[0] - w[0] * x[2],
+                    w[0] * x[1] - w[1] * x[0],
+                ][c]
             });
             assert!((k * q).norm() < 1e-12 * k.norm() * q.norm());
         }
@@ -74,11 +103,23 @@ mod tests {
 
     #[test]
     fn linear_field_gives_its_exact_strain_and_mass_sums_to_rho_v() {
-        let g = [[0.01, -0.02, 0.005], [0.03, 0.002, -0.01], [0.0, 0.015, -0.004]];
-        let q = SVector::<f64, 12>::from_fn(|i, _| (0..3).map(|j| g[i % 3][j] * TET[i / 3][j]).sum());
+        let g = [
+            [0.01, -0.02, 0.005],
+            [0.03, 0.002, -0.01],
+            [0.0, 0.015, -0.004],
+        ];
+        let q =
+            SVector::<f64, 12>::from_fn(|i, _| (0..3).map(|j| g[i % 3][j] * TET[i / 3][j]).sum());
         let (B, v) = strain_displacement(&TET);
         let eps = B * q;
-        let expected = [g[0][0], g[1][1], g[2][2], g[1][2] + g[2][1], g[2][0] + g[0][2], g[0][1] + g[1][0]];
+        let expected = [
+            g[0][0],
+            g[1][1],
+            g[2][2],
+            g[1][2] + g[2][1],
+            g[2][0] + g[0][2],
+            g[0][1] + g[1][0],
+        ];
         for (a, b) in eps.iter().zip(expected) {
             assert!((a - b).abs() < 1e-14);
         }

@@ -38,7 +38,9 @@ impl TetMesh {
 pub fn signed_volume(p: &[[f64; 3]; 4]) -> f64 {
     let d = |a: usize| [p[a][0] - p[0][0], p[a][1] - p[0][1], p[a][2] - p[0][2]];
     let (a, b, c) = (d(1), d(2), d(3));
-    (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0
+    (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0]))
+        / 6.0
 }
 
 /// Extrudes `section` over 0 ≤ z ≤ `length` in `nz` equal layers.
@@ -60,7 +62,11 @@ pub fn extrude(section: &TriMesh, length: f64, nz: usize) -> TetMesh {
             let mut v = *tri;
             v.sort_unstable();
             let [a, b, c] = v;
-            for mut t in [[bot + a, bot + b, bot + c, top + c], [bot + a, bot + b, top + b, top + c], [bot + a, top + a, top + b, top + c]] {
+            for mut t in [
+                [bot + a, bot + b, bot + c, top + c],
+                [bot + a, bot + b, top + b, top + c],
+                [bot + a, top + a, top + b, top + c],
+            ] {
                 if signed_volume(&t.map(|i| nodes[i])) < 0.0 {
                     t.swap(0, 1);
                 }
@@ -69,13 +75,31 @@ pub fn extrude(section: &TriMesh, length: f64, nz: usize) -> TetMesh {
             }
         }
     }
-    let mut fixed: Vec<usize> = (0..levels).flat_map(|k| section.fixed_nodes.iter().map(move |&n| k * per_level + n)).collect();
+    let mut fixed: Vec<usize> = (0..levels)
+        .flat_map(|k| section.fixed_nodes.iter().map(move |&n| k * per_level + n))
+        .collect();
     fixed.extend(0..per_level);
     fixed.extend(nz * per_level..levels * per_level);
     fixed.sort_unstable();
     fixed.dedup();
-    let medial = (0..levels).map(|k| section.medial_nodes.iter().map(|&n| k * per_level + n).collect()).collect();
-    TetMesh { nodes, tets, layers, fixed_nodes: fixed, medial, levels, per_level }
+    let medial = (0..levels)
+        .map(|k| {
+            section
+                .medial_nodes
+                .iter()
+                .map(|&n| k * per_level + n)
+                .collect()
+        })
+        .collect();
+    TetMesh {
+        nodes,
+        tets,
+        layers,
+        fixed_nodes: fixed,
+        medial,
+        levels,
+        per_level,
+    }
 }
 
 #[cfg(test)]

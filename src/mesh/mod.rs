@@ -2,10 +2,12 @@
 //! extruded into tetrahedra (3D), their node sets, and VTU output for ParaView.
 
 mod extrude;
+mod rectangle;
 mod section_mesher;
 mod vtu;
 
 pub use extrude::{extrude, signed_volume, TetMesh};
+pub use rectangle::rectangle;
 pub use section_mesher::{mesh_section, MeshError};
 pub use vtu::{write_tet_vtu, write_vtu, VtuField};
 

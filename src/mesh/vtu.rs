@@ -27,7 +27,10 @@ fn write_cells(
     let mut s = String::new();
     let (nn, ne) = (points.len(), cells.len());
     s.push_str("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-    let _ = writeln!(s, "<UnstructuredGrid><Piece NumberOfPoints=\"{nn}\" NumberOfCells=\"{ne}\">");
+    let _ = writeln!(
+        s,
+        "<UnstructuredGrid><Piece NumberOfPoints=\"{nn}\" NumberOfCells=\"{ne}\">"
+    );
     s.push_str("<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
     for p in points {
         let _ = writeln!(s, "{:e} {:e} {:e}", p[0], p[1], p[2]);
@@ -56,7 +59,12 @@ fn write_cells(
         if f.values.len() != nn * f.components {
             return Err(io::Error::new(
                 io::ErrorKind::InvalidInput,
-                format!("field {} has {} values, expected {}", f.name, f.values.len(), nn * f.components),
+                format!(
+                    "field {} has {} values, expected {}",
+                    f.name,
+                    f.values.len(),
+                    nn * f.components
+                ),
             ));
         }
         let _ = writeln!(
@@ -77,11 +85,25 @@ fn write_cells(
 pub fn write_vtu(path: &Path, mesh: &TriMesh, point_fields: &[VtuField]) -> io::Result<()> {
     let points: Vec<[f64; 3]> = mesh.nodes.iter().map(|p| [p[0], p[1], 0.0]).collect();
     let cells: Vec<&[usize]> = mesh.triangles.iter().map(|t| &t[..]).collect();
-    write_cells(path, &points, &cells, VTK_TRIANGLE, &mesh.layers, point_fields)
+    write_cells(
+        path,
+        &points,
+        &cells,
+        VTK_TRIANGLE,
+        &mesh.layers,
+        point_fields,
+    )
 }
 
 /// Writes a tetrahedral mesh with its layer tags and the given point data.
 pub fn write_tet_vtu(path: &Path, mesh: &TetMesh, point_fields: &[VtuField]) -> io::Result<()> {
     let cells: Vec<&[usize]> = mesh.tets.iter().map(|t| &t[..]).collect();
-    write_cells(path, &mesh.nodes, &cells, VTK_TETRA, &mesh.layers, point_fields)
+    write_cells(
+        path,
+        &mesh.nodes,
+        &cells,
+        VTK_TETRA,
+        &mesh.layers,
+        point_fields,
+    )
 }

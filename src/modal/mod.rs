@@ -59,7 +59,11 @@ pub fn z_layers(length: f64, z_size: f64) -> usize {
 }
 
 /// Meshes, assembles and solves for the lowest `count` modes.
-pub fn fold_modes(profile: &LayerProfile, spec: &ModalSpec, count: usize) -> Result<FoldModal, String> {
+pub fn fold_modes(
+    profile: &LayerProfile,
+    spec: &ModalSpec,
+    count: usize,
+) -> Result<FoldModal, String> {
     let t0 = Instant::now();
     let section = mesh_section(profile, spec.section_size).map_err(|e| e.to_string())?;
     let (mesh, dofs, (k, m)) = match spec.dim {
@@ -82,7 +86,16 @@ pub fn fold_modes(profile: &LayerProfile, spec: &ModalSpec, count: usize) -> Res
     let t1 = Instant::now();
     let modes = lowest_modes(&k, &m, count).map_err(|e| e.to_string())?;
     let solve_seconds = t1.elapsed().as_secs_f64();
-    Ok(FoldModal { mesh, section, dofs, k, m, modes, assembly_seconds, solve_seconds })
+    Ok(FoldModal {
+        mesh,
+        section,
+        dofs,
+        k,
+        m,
+        modes,
+        assembly_seconds,
+        solve_seconds,
+    })
 }
 
 impl FoldModal {

@@ -39,14 +39,26 @@ pub fn boundary_loop(mesh: &TriMesh) -> Vec<usize> {
 /// Draws, for each mode, the rest outline (grey) and the outline displaced by
 /// ±`scale`·φ (blue +, red −), panels left to right, in section coordinates
 /// (x up, medial surface on the left).
-pub fn plot_mode_outlines(path: &Path, section: &TriMesh, shapes: &[Vec<[f64; 2]>]) -> Result<(), String> {
+pub fn plot_mode_outlines(
+    path: &Path,
+    section: &TriMesh,
+    shapes: &[Vec<[f64; 2]>],
+) -> Result<(), String> {
     let lp = boundary_loop(section);
     let (w, h) = (300u32 * shapes.len().max(1) as u32, 420u32);
     let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let panels = root.split_evenly((1, shapes.len().max(1)));
-    let (ymin, ymax) = lp.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(section.nodes[n][1]), b.max(section.nodes[n][1])));
-    let (xmin, xmax) = lp.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| (a.min(section.nodes[n][0]), b.max(section.nodes[n][0])));
+    let (ymin, ymax) = lp
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| {
+            (a.min(section.nodes[n][1]), b.max(section.nodes[n][1]))
+        });
+    let (xmin, xmax) = lp
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &n| {
+            (a.min(section.nodes[n][0]), b.max(section.nodes[n][0]))
+        });
     let size = (ymax - ymin).max(xmax - xmin);
     for (panel, shape) in panels.iter().zip(shapes) {
         let umax = shape.iter().fold(0.0f64, |m, u| m.max(u[0].hypot(u[1])));
@@ -55,21 +67,31 @@ pub fn plot_mode_outlines(path: &Path, section: &TriMesh, shapes: &[Vec<[f64; 2]
         let pad = 20.0;
         let px = |p: [f64; 2]| -> (i32, i32) {
             // Horizontal: y (medial → lateral), vertical: x (inferior at the bottom).
-            let s = ((pw as f64 - 2.0 * pad) / (1.3 * (ymax - ymin))).min((ph as f64 - 2.0 * pad) / (1.6 * (xmax - xmin)));
+            let s = ((pw as f64 - 2.0 * pad) / (1.3 * (ymax - ymin)))
+                .min((ph as f64 - 2.0 * pad) / (1.6 * (xmax - xmin)));
             let cx = pad + 0.15 * (ymax - ymin) * s + (p[1] - ymin) * s;
             let cy = ph as f64 - pad - 0.3 * (xmax - xmin) * s - (p[0] - xmin) * s;
             (cx as i32, cy as i32)
         };
-        for (sign, color) in [(0.0, RGBColor(160, 160, 160)), (1.0, RGBColor(30, 80, 200)), (-1.0, RGBColor(210, 40, 40))] {
+        for (sign, color) in [
+            (0.0, RGBColor(160, 160, 160)),
+            (1.0, RGBColor(30, 80, 200)),
+            (-1.0, RGBColor(210, 40, 40)),
+        ] {
             let mut pts: Vec<(i32, i32)> = lp
                 .iter()
                 .map(|&n| {
                     let p = section.nodes[n];
-                    px([p[0] + sign * scale * shape[n][0], p[1] + sign * scale * shape[n][1]])
+                    px([
+                        p[0] + sign * scale * shape[n][0],
+                        p[1] + sign * scale * shape[n][1],
+                    ])
                 })
                 .collect();
             pts.push(pts[0]);
-            panel.draw(&PathElement::new(pts, color.stroke_width(2))).map_err(|e| e.to_string())?;
+            panel
+                .draw(&PathElement::new(pts, color.stroke_width(2)))
+                .map_err(|e| e.to_string())?;
         }
     }
     root.present().map_err(|e| e.to_string())

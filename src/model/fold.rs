@@ -44,8 +44,7 @@ impl Fold {
         }
         let mesh = mesh_section(spec.profile, spec.mesh_size).map_err(|e| e.to_string())?;
         let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
-        let (k, m) =
-            tri_matrices(&mesh, &dofs, &spec.materials, spec.length, spec.ap_term);
+        let (k, m) = tri_matrices(&mesh, &dofs, &spec.materials, spec.length, spec.ap_term);
         let integrator =
             Newmark::new(Arc::new(k), Arc::new(m), spec.damping).map_err(|e| e.to_string())?;
         let free = |n: usize, c: usize| {

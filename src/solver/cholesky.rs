@@ -5,7 +5,9 @@
 use crate::assembly::SymMatrix;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
+};
 use faer::{Conj, MatMut, Par, Side};
 use std::fmt;
 use std::sync::Arc;
@@ -46,16 +48,23 @@ impl fmt::Debug for SparseCholesky {
 }
 
 impl SparseCholesky {
-    /// The symbolic analysis of `a`'s pattern (lower triangle is read).
+    /// The symbolic analysis of `a`'s pattern (lower triangle is read), with the
+    /// fill-reducing ordering that gives the smaller factor: AMD, or the natural
+    /// order of the equations. AMD wins on the 2D sections; on extruded meshes,
+    /// numbered level by level along z, the natural order is a band of two
+    /// levels and gives about half AMD's fill (measured on the cantilever beam).
     pub fn analyse(a: &SymMatrix) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
-        factorize_symbolic_cholesky(
-            a.mat.symbolic(),
-            Side::Lower,
-            Default::default(),
-            Default::default(),
-        )
-        .map(Arc::new)
-        .map_err(|e| CholeskyError::Generic(format!("{e:?}")))
+        let analyse = |ord| {
+            factorize_symbolic_cholesky(a.mat.symbolic(), Side::Lower, ord, Default::default())
+                .map_err(|e| CholeskyError::Generic(format!("{e:?}")))
+        };
+        let amd = analyse(SymmetricOrdering::Amd)?;
+        let natural = analyse(SymmetricOrdering::Identity)?;
+        Ok(Arc::new(if natural.len_val() < amd.len_val() {
+            natural
+        } else {
+            amd
+        }))
     }
 
     /// Factors `a`, which must have the pattern `symbolic` was made from.

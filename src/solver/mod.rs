@@ -5,5 +5,7 @@ mod modal;
 mod newmark;
 
 pub use cholesky::{CholeskyError, SparseCholesky};
-pub use modal::{dense_modes, lanczos_modes, lowest_modes, relative_residual, ModalError, Modes, DENSE_LIMIT};
+pub use modal::{
+    backward_error, dense_modes, lanczos_modes, lowest_modes, ModalError, Modes, DENSE_LIMIT,
+};
 pub use newmark::{Newmark, NewmarkError, NewmarkState, Rayleigh};

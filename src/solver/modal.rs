@@ -10,7 +10,9 @@
 
 use super::{CholeskyError, SparseCholesky};
 use crate::assembly::SymMatrix;
-use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
 use faer::{Mat, Par, Side};
 use std::fmt;
 
@@ -24,18 +26,28 @@ pub struct Modes {
 impl Modes {
     /// f = √λ / 2π [Hz] (0 for λ ≤ 0: rigid-body modes).
     pub fn frequencies_hz(&self) -> Vec<f64> {
-        self.eigenvalues.iter().map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)).collect()
+        self.eigenvalues
+            .iter()
+            .map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+            .collect()
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModalError {
     /// More modes asked than the problem has.
-    TooManyModes { asked: usize, n: usize },
+    TooManyModes {
+        asked: usize,
+        n: usize,
+    },
     Factor(CholeskyError),
     Dense(String),
     /// The Krylov space reached its limit before the residuals fell below tolerance.
-    NotConverged { modes: usize, krylov: usize, worst_residual: f64 },
+    NotConverged {
+        modes: usize,
+        krylov: usize,
+        worst_backward_error: f64,
+    },
 }
 
 impl fmt::Display for ModalError {
@@ -44,9 +56,9 @@ impl fmt::Display for ModalError {
             ModalError::TooManyModes { asked, n } => write!(f, "{asked} modes asked of a problem with {n} DOFs"),
             ModalError::Factor(e) => write!(f, "K − σM: {e}"),
             ModalError::Dense(m) => write!(f, "dense eigensolver: {m}"),
-            ModalError::NotConverged { modes, krylov, worst_residual } => write!(
+            ModalError::NotConverged { modes, krylov, worst_backward_error } => write!(
                 f,
-                "Lanczos did not converge for {modes} modes with a Krylov space of {krylov}: worst relative residual {worst_residual:e}"
+                "Lanczos did not converge for {modes} modes with a Krylov space of {krylov}: worst backward error {worst_backward_error:e}"
             ),
         }
     }
@@ -57,14 +69,35 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// ‖K φ − λ M φ‖ / ‖K φ‖ (or / ‖M φ‖ for λ ≈ 0).
-pub fn relative_residual(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) -> f64 {
+/// Largest absolute column sum ‖A‖₁.
+fn norm_1(a: &SymMatrix) -> f64 {
+    let sym = a.mat.symbolic();
+    let (ptr, vals) = (sym.col_ptr(), a.values());
+    (0..a.n())
+        .map(|j| {
+            vals[ptr[j]..ptr[j + 1]]
+                .iter()
+                .map(|v| v.abs())
+                .sum::<f64>()
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Normwise backward error of an eigenpair, ‖K φ − λ M φ‖₁ / ((‖K‖₁ + |λ| ‖M‖₁) ‖φ‖₁):
+/// the relative perturbation of K and M for which (λ, φ) is exact. Unlike
+/// ‖Kφ − λMφ‖/‖Kφ‖ it does not grow with the condition number of K (a
+/// slender beam's axial/bending stiffness ratio).
+pub fn backward_error(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) -> f64 {
     let (mut kp, mut mp) = (vec![0.0; phi.len()], vec![0.0; phi.len()]);
     k.mul_add(phi, 1.0, &mut kp);
     m.mul_add(phi, 1.0, &mut mp);
-    let r: f64 = kp.iter().zip(&mp).map(|(a, b)| (a - lambda * b).powi(2)).sum::<f64>().sqrt();
-    let scale = dot(&kp, &kp).sqrt().max(lambda.abs() * dot(&mp, &mp).sqrt());
-    r / scale.max(f64::MIN_POSITIVE)
+    let r: f64 = kp
+        .iter()
+        .zip(&mp)
+        .map(|(a, b)| (a - lambda * b).abs())
+        .sum();
+    let x: f64 = phi.iter().map(|v| v.abs()).sum();
+    r / ((norm_1(k) + lambda.abs() * norm_1(m)) * x).max(f64::MIN_POSITIVE)
 }
 
 /// Lowest `count` modes by dense generalized eigendecomposition.
@@ -74,7 +107,9 @@ pub fn dense_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, 
         return Err(ModalError::TooManyModes { asked: count, n });
     }
     let (kd, md) = (k.mat.to_dense(), m.mat.to_dense());
-    let llt = md.llt(Side::Lower).map_err(|e| ModalError::Dense(format!("M is not positive definite: {e:?}")))?;
+    let llt = md
+        .llt(Side::Lower)
+        .map_err(|e| ModalError::Dense(format!("M is not positive definite: {e:?}")))?;
     let l = llt.L();
     // C = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ since K is symmetric.
     let mut x = kd.clone();
@@ -82,38 +117,58 @@ pub fn dense_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, 
     let mut c: Mat<f64> = x.transpose().to_owned();
     solve_lower_triangular_in_place(l, c.as_mut(), Par::Seq);
     let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let evd = c.self_adjoint_eigen(Side::Lower).map_err(|e| ModalError::Dense(format!("{e:?}")))?;
+    let evd = c
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| ModalError::Dense(format!("{e:?}")))?;
     let (s, u) = (evd.S().column_vector(), evd.U());
     let mut y = u.subcols(0, count).to_owned();
     solve_upper_triangular_in_place(l.transpose(), y.as_mut(), Par::Seq);
     Ok(Modes {
         eigenvalues: (0..count).map(|i| s[i]).collect(),
-        vectors: (0..count).map(|j| (0..n).map(|i| y[(i, j)]).collect()).collect(),
+        vectors: (0..count)
+            .map(|j| (0..n).map(|i| y[(i, j)]).collect())
+            .collect(),
     })
 }
 
-/// Relative residual below which a Ritz pair counts as converged.
-const TOLERANCE: f64 = 1e-10;
+/// Backward error below which a Ritz pair counts as converged.
+const TOLERANCE: f64 = 1e-12;
 /// Largest Krylov space tried.
 const MAX_KRYLOV: usize = 800;
 
 /// Lowest `count` modes above the shift σ [rad²/s²] (σ < 0 when K is singular)
 /// by shift-invert Lanczos.
-pub fn lanczos_modes(k: &SymMatrix, m: &SymMatrix, count: usize, shift: f64) -> Result<Modes, ModalError> {
+pub fn lanczos_modes(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    count: usize,
+    shift: f64,
+) -> Result<Modes, ModalError> {
     let n = k.n();
     if count > n {
         return Err(ModalError::TooManyModes { asked: count, n });
     }
-    let shifted = if shift == 0.0 { k.clone() } else { SymMatrix::combine(&[(1.0, k), (-shift, m)]) };
-    let factor = SparseCholesky::factor(SparseCholesky::analyse(&shifted).map_err(ModalError::Factor)?, &shifted)
-        .map_err(ModalError::Factor)?;
+    let shifted = if shift == 0.0 {
+        k.clone()
+    } else {
+        SymMatrix::combine(&[(1.0, k), (-shift, m)])
+    };
+    let factor = SparseCholesky::factor(
+        SparseCholesky::analyse(&shifted).map_err(ModalError::Factor)?,
+        &shifted,
+    )
+    .map_err(ModalError::Factor)?;
     let mut work = factor.workspace();
     let mut krylov = (2 * count + 20).max(40).min(n);
     loop {
         match lanczos_run(k, m, &factor, &mut work, count, shift, krylov)? {
             Ok(modes) => return Ok(modes),
             Err(worst) if krylov >= n.min(MAX_KRYLOV) => {
-                return Err(ModalError::NotConverged { modes: count, krylov, worst_residual: worst })
+                return Err(ModalError::NotConverged {
+                    modes: count,
+                    krylov,
+                    worst_backward_error: worst,
+                })
             }
             Err(_) => krylov = (2 * krylov).min(n).min(MAX_KRYLOV),
         }
@@ -142,7 +197,9 @@ fn lanczos_run(
     let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
     let mut v: Vec<f64> = (0..n)
         .map(|_| {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         })
         .collect();
@@ -162,7 +219,13 @@ fn lanczos_run(
         let a = dot(&w, &mq[j]);
         alpha.push(a);
         for (i, qi) in q.iter().enumerate() {
-            let c = if i == j { a } else if i + 1 == j { beta[i] } else { 0.0 };
+            let c = if i == j {
+                a
+            } else if i + 1 == j {
+                beta[i]
+            } else {
+                0.0
+            };
             if c != 0.0 {
                 w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
             }
@@ -204,7 +267,10 @@ fn lanczos_run(
     let eig = t.symmetric_eigen();
     let mut order: Vec<usize> = (0..s).collect();
     order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a])); // largest θ first
-    let mut modes = Modes { eigenvalues: Vec::with_capacity(count), vectors: Vec::with_capacity(count) };
+    let mut modes = Modes {
+        eigenvalues: Vec::with_capacity(count),
+        vectors: Vec::with_capacity(count),
+    };
     let mut worst: f64 = 0.0;
     for &i in order.iter().take(count) {
         let theta = eig.eigenvalues[i];
@@ -214,11 +280,15 @@ fn lanczos_run(
             let sc = eig.eigenvectors[(c, i)];
             x.iter_mut().zip(qc).for_each(|(xi, qi)| *xi += sc * qi);
         }
-        worst = worst.max(relative_residual(k, m, lambda, &x));
+        worst = worst.max(backward_error(k, m, lambda, &x));
         modes.eigenvalues.push(lambda);
         modes.vectors.push(x);
     }
-    Ok(if worst <= TOLERANCE { Ok(modes) } else { Err(worst) })
+    Ok(if worst <= TOLERANCE {
+        Ok(modes)
+    } else {
+        Err(worst)
+    })
 }
 
 /// The lowest `count` modes: dense up to `DENSE_LIMIT` DOFs, Lanczos above.

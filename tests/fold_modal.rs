@@ -1,0 +1,77 @@
+//! The fold's natural frequencies: 3D against 2D, dense against sparse.
+//!
+//! The 2D section with the anterior–posterior string term assumes u_x, u_y ∝
+//! sin(πz/L) with no motion along z. The 3D fold can relax its longitudinal shear
+//! through u_z, so it is softer. A second, independent model tests that reading:
+//! the 3D fold with u_z ≡ 0 must come close to the 2D one.
+
+use vocalfold::assembly::{tet_matrices, DofMap};
+use vocalfold::geometry::LayerProfile;
+use vocalfold::mesh::{extrude, mesh_section};
+use vocalfold::modal::{fold_modes, Dim, ModalSpec};
+use vocalfold::model::{Parameters, LEFT};
+use vocalfold::solver::{dense_modes, lanczos_modes, lowest_modes};
+
+fn spec(dim: Dim, section_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
+    let p = Parameters::default();
+    ModalSpec {
+        dim,
+        section_size,
+        z_size,
+        materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
+        length: p.fold_length,
+        ap_term,
+    }
+}
+
+#[test]
+fn dense_and_sparse_eigensolvers_agree_to_1e_8() {
+    let profile = LayerProfile::default_profile();
+    // A 3D fold small enough for the dense path (1,107 DOFs) but a real one.
+    let r = fold_modes(&profile, &spec(Dim::Three, 1e-3, 2.8e-3, false), 1).unwrap();
+    let dense = dense_modes(&r.k, &r.m, 8).unwrap();
+    let sparse = lanczos_modes(&r.k, &r.m, 8, 0.0).unwrap();
+    for (d, s) in dense.eigenvalues.iter().zip(&sparse.eigenvalues) {
+        assert!((d - s).abs() <= 1e-8 * d, "dense {d} vs sparse {s}");
+    }
+    // Same shapes up to sign, both M-normalised: |φ_dᵀ M φ_s| = 1.
+    for (pd, ps) in dense.vectors.iter().zip(&sparse.vectors) {
+        let mut mps = vec![0.0; ps.len()];
+        r.m.mul_add(ps, 1.0, &mut mps);
+        let c: f64 = pd.iter().zip(&mps).map(|(a, b)| a * b).sum();
+        assert!((c.abs() - 1.0).abs() < 1e-6, "overlap {c}");
+    }
+}
+
+#[test]
+fn the_2d_string_term_matches_the_3d_fold_without_longitudinal_motion() {
+    let profile = LayerProfile::default_profile();
+    let p = Parameters::default();
+    let mats = [0, 1, 2].map(|l| p.material(LEFT, l));
+    let f2 = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, true), 1)
+        .unwrap()
+        .modes
+        .frequencies_hz()[0];
+    let f2_no_ap = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, false), 1)
+        .unwrap()
+        .modes
+        .frequencies_hz()[0];
+    let section = mesh_section(&profile, 4e-4).unwrap();
+    let tets = extrude(&section, p.fold_length, 14);
+    let mut fixed = vec![false; tets.nodes.len()];
+    tets.fixed_nodes.iter().for_each(|&n| fixed[n] = true);
+    let free3 = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
+    let no_uz = DofMap::with_fixed(tets.nodes.len(), 3, |n, c| fixed[n] || c == 2);
+    let f3 = |dofs: &DofMap| {
+        let (k, m) = tet_matrices(&tets, dofs, &mats);
+        lowest_modes(&k, &m, 1).unwrap().frequencies_hz()[0]
+    };
+    let (f3_free, f3_no_uz) = (f3(&free3), f3(&no_uz));
+    eprintln!("2D with AP {f2:.1} Hz, 2D without {f2_no_ap:.1} Hz, 3D {f3_free:.1} Hz, 3D with u_z = 0 {f3_no_uz:.1} Hz");
+    // The string term is what carries the 2D fundamental.
+    assert!(f2 > 4.0 * f2_no_ap);
+    // 3D without longitudinal motion: within 10 % of 2D (a sin(πz/L) shape, but clamped ends).
+    assert!((f3_no_uz - f2).abs() < 0.10 * f2, "{f3_no_uz} vs {f2}");
+    // Longitudinal motion softens the 3D fold.
+    assert!(f3_free < f3_no_uz);
+}
