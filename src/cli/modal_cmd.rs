@@ -18,10 +18,11 @@ pub struct ModalArgs {
     #[arg(long, default_value_t = 4)]
     pub modes: usize,
     /// Section element size at the medial surface [m].
-    #[arg(long, default_value_t = 6e-4)]
+    #[arg(long, default_value_t = 4.5e-4)]
     pub mesh_size: f64,
-    /// Element length along z [m] (3D).
-    #[arg(long, default_value_t = 1.4e-3)]
+    /// Element length along z [m] (3D). The defaults give 7,488 DOFs in 3D
+    /// (the thesis's converged mesh had 7,314).
+    #[arg(long, default_value_t = 1.0e-3)]
     pub z_size: f64,
     /// 2D: without the anterior–posterior term.
     #[arg(long)]
@@ -35,7 +36,14 @@ pub struct ModalArgs {
     /// Also write K, M (Matrix Market) and the mesh for outside tools to DIR.
     #[arg(long, value_name = "DIR")]
     pub export_matrices: Option<PathBuf>,
+    /// Instead of one mesh: the convergence study (3D, section sizes 1.2 → 0.23 mm,
+    /// z-size twice the section size), written as convergence.csv and convergence.json.
+    #[arg(long)]
+    pub convergence: bool,
 }
+
+/// Section sizes [m] of the convergence series (z-size = 2 × section size).
+pub const CONVERGENCE_SERIES: [f64; 7] = [1.2e-3, 8e-4, 6e-4, 4.5e-4, 3.5e-4, 2.8e-4, 2.3e-4];
 
 /// The spec from the model's parameters (materials of the left fold, fold length).
 pub fn spec_from(
@@ -65,9 +73,12 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     let mut sim = Simulation::new(None);
     super::apply_settings(&mut sim, &a.set)?;
     let profile = load_profile(&sim.params.profile_file, None)?;
+    std::fs::create_dir_all(&a.out_dir)?;
+    if a.convergence {
+        return convergence(&sim, &profile, a);
+    }
     let spec = spec_from(&sim, dim, a.mesh_size, a.z_size, !a.no_ap_term);
     let r = fold_modes(&profile, &spec, a.modes)?;
-    std::fs::create_dir_all(&a.out_dir)?;
     let f = r.modes.frequencies_hz();
     println!(
         "{}D fold, {} DOFs, eigen-solution {:.3} s (assembly {:.3} s)",
@@ -110,6 +121,81 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     }
     println!(
         "wrote {}/modes.json, modes.vtu, modes.png",
+        a.out_dir.display()
+    );
+    Ok(())
+}
+
+/// The first four 3D frequencies against DOFs, and where they settle within 1 %.
+fn convergence(
+    sim: &Simulation,
+    profile: &crate::geometry::LayerProfile,
+    a: &ModalArgs,
+) -> CliResult {
+    let bar = indicatif::ProgressBar::new(CONVERGENCE_SERIES.len() as u64);
+    let mut rows: Vec<(usize, f64, Vec<f64>, f64)> = vec![];
+    for &h in &CONVERGENCE_SERIES {
+        let r = fold_modes(profile, &spec_from(sim, Dim::Three, h, 2.0 * h, false), 4)?;
+        rows.push((
+            r.dofs.n_free(),
+            h,
+            r.modes.frequencies_hz(),
+            r.solve_seconds,
+        ));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let mut csv = std::fs::File::create(a.out_dir.join("convergence.csv"))?;
+    writeln!(
+        csv,
+        "dofs,mesh_size_m,z_size_m,f1_hz,f2_hz,f3_hz,f4_hz,solve_seconds"
+    )?;
+    println!("    DOFs   h [mm]   f1       f2       f3       f4 [Hz]   max change");
+    let mut settled: Option<usize> = None;
+    for (i, (dofs, h, f, t)) in rows.iter().enumerate() {
+        writeln!(
+            csv,
+            "{dofs},{h:e},{:e},{},{},{},{},{t}",
+            2.0 * h,
+            f[0],
+            f[1],
+            f[2],
+            f[3]
+        )?;
+        let change = (i > 0).then(|| {
+            (0..4)
+                .map(|k| (f[k] - rows[i - 1].2[k]).abs() / f[k])
+                .fold(0.0, f64::max)
+        });
+        if settled.is_none() && change.is_some_and(|c| c < 0.01) {
+            settled = Some(rows[i - 1].0);
+        }
+        println!(
+            "{dofs:8}  {:6.3}  {:7.2}  {:7.2}  {:7.2}  {:7.2}   {}",
+            h * 1e3,
+            f[0],
+            f[1],
+            f[2],
+            f[3],
+            change.map_or("-".into(), |c| format!("{:.2} %", 100.0 * c))
+        );
+    }
+    let json = serde_json::json!({
+        "series": rows.iter().map(|(d, h, f, t)| serde_json::json!({"dofs": d, "mesh_size_m": h, "z_size_m": 2.0 * h, "frequencies_hz": f, "solve_seconds": t})).collect::<Vec<_>>(),
+        "dofs_from_which_next_refinement_changes_all_four_by_less_than_1_percent": settled,
+    });
+    std::fs::write(
+        a.out_dir.join("convergence.json"),
+        serde_json::to_string_pretty(&json)?,
+    )?;
+    match settled {
+        Some(d) => {
+            println!("the first four frequencies change by < 1 % on refining beyond {d} DOFs")
+        }
+        None => println!("no refinement in the series changed all four frequencies by < 1 %"),
+    }
+    println!(
+        "wrote {}/convergence.csv, convergence.json",
         a.out_dir.display()
     );
     Ok(())

@@ -45,7 +45,7 @@ pub fn plot_mode_outlines(
     shapes: &[Vec<[f64; 2]>],
 ) -> Result<(), String> {
     let lp = boundary_loop(section);
-    let (w, h) = (300u32 * shapes.len().max(1) as u32, 420u32);
+    let (w, h) = (340u32 * shapes.len().max(1) as u32, 260u32);
     let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let panels = root.split_evenly((1, shapes.len().max(1)));
@@ -65,12 +65,12 @@ pub fn plot_mode_outlines(
         let scale = if umax > 0.0 { 0.15 * size / umax } else { 0.0 };
         let (pw, ph) = panel.dim_in_pixel();
         let pad = 20.0;
+        let s = ((pw as f64 - 2.0 * pad) / (1.3 * (ymax - ymin)))
+            .min((ph as f64 - 2.0 * pad) / (1.5 * (xmax - xmin)));
         let px = |p: [f64; 2]| -> (i32, i32) {
-            // Horizontal: y (medial → lateral), vertical: x (inferior at the bottom).
-            let s = ((pw as f64 - 2.0 * pad) / (1.3 * (ymax - ymin)))
-                .min((ph as f64 - 2.0 * pad) / (1.6 * (xmax - xmin)));
-            let cx = pad + 0.15 * (ymax - ymin) * s + (p[1] - ymin) * s;
-            let cy = ph as f64 - pad - 0.3 * (xmax - xmin) * s - (p[0] - xmin) * s;
+            // Horizontal: y (medial on the left, lateral on the right); vertical: x (inferior at the bottom).
+            let cx = pw as f64 / 2.0 + (p[1] - 0.5 * (ymin + ymax)) * s;
+            let cy = ph as f64 / 2.0 - (p[0] - 0.5 * (xmin + xmax)) * s;
             (cx as i32, cy as i32)
         };
         for (sign, color) in [
