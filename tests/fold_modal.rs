@@ -2,17 +2,19 @@
 //!
 //! The 2D section with the anterior–posterior string term assumes u_x, u_y ∝
 //! sin(πz/L) with no motion along z. The 3D fold can relax its longitudinal shear
-//! through u_z, so it is softer. A second, independent model tests that reading:
-//! the 3D fold with u_z ≡ 0 must come close to the 2D one.
+//! through u_z, so it is softer. Second, independent models test that reading:
+//! the 3D fold with u_z ≡ 0 must come close to the string model, the 3D fold
+//! between diaphragms to the Fourier section, and the clamped Ritz section
+//! (w ∝ sin 2πz/L) to the clamped 3D fold.
 
 use vocalfold::assembly::{tet_matrices, DofMap};
 use vocalfold::geometry::LayerProfile;
 use vocalfold::mesh::{extrude, mesh_section};
-use vocalfold::modal::{fold_modes, Dim, ModalSpec};
+use vocalfold::modal::{fold_modes, ApModel, Dim, ModalSpec};
 use vocalfold::model::{Parameters, LEFT};
 use vocalfold::solver::{dense_modes, lanczos_modes, lowest_modes};
 
-fn spec(dim: Dim, section_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
+fn spec(dim: Dim, section_size: f64, z_size: f64, ap: ApModel) -> ModalSpec {
     let p = Parameters::default();
     ModalSpec {
         dim,
@@ -20,7 +22,7 @@ fn spec(dim: Dim, section_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
         z_size,
         materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
         length: p.fold_length,
-        ap_term,
+        ap,
     }
 }
 
@@ -28,7 +30,7 @@ fn spec(dim: Dim, section_size: f64, z_size: f64, ap_term: bool) -> ModalSpec {
 fn dense_and_sparse_eigensolvers_agree_to_1e_8() {
     let profile = LayerProfile::default_profile();
     // A 3D fold small enough for the dense path (1,107 DOFs) but a real one.
-    let r = fold_modes(&profile, &spec(Dim::Three, 1e-3, 2.8e-3, false), 1).unwrap();
+    let r = fold_modes(&profile, &spec(Dim::Three, 1e-3, 2.8e-3, ApModel::None), 1).unwrap();
     let dense = dense_modes(&r.k, &r.m, 8).unwrap();
     let sparse = lanczos_modes(&r.k, &r.m, 8, 0.0).unwrap();
     for (d, s) in dense.eigenvalues.iter().zip(&sparse.eigenvalues) {
@@ -44,15 +46,15 @@ fn dense_and_sparse_eigensolvers_agree_to_1e_8() {
 }
 
 #[test]
-fn the_2d_string_term_matches_the_3d_fold_without_longitudinal_motion() {
+fn the_2d_fundamental_against_the_3d_fold() {
     let profile = LayerProfile::default_profile();
     let p = Parameters::default();
     let mats = [0, 1, 2].map(|l| p.material(LEFT, l));
-    let f2 = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, true), 1)
+    let f2 = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, ApModel::String), 1)
         .unwrap()
         .modes
         .frequencies_hz()[0];
-    let f2_no_ap = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, false), 1)
+    let f2_no_ap = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, ApModel::None), 1)
         .unwrap()
         .modes
         .frequencies_hz()[0];
@@ -67,11 +69,56 @@ fn the_2d_string_term_matches_the_3d_fold_without_longitudinal_motion() {
         lowest_modes(&k, &m, 1).unwrap().frequencies_hz()[0]
     };
     let (f3_free, f3_no_uz) = (f3(&free3), f3(&no_uz));
-    eprintln!("2D with AP {f2:.1} Hz, 2D without {f2_no_ap:.1} Hz, 3D {f3_free:.1} Hz, 3D with u_z = 0 {f3_no_uz:.1} Hz");
+    let f2_clamped = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, ApModel::Clamped), 1)
+        .unwrap()
+        .modes
+        .frequencies_hz()[0];
+    eprintln!(
+        "2D: string term {f2:.1} Hz, clamped Ritz section {f2_clamped:.1} Hz, no term {f2_no_ap:.1} Hz; \
+         3D: {f3_free:.1} Hz, with u_z = 0 {f3_no_uz:.1} Hz"
+    );
+    // The 2D section whose anterior–posterior term lets w relax (w ∝ sin 2πz/L,
+    // clamped ends) reproduces the 3D fundamental within 10 %.
+    assert!(
+        (f2_clamped - f3_free).abs() < 0.10 * f3_free,
+        "{f2_clamped} vs {f3_free}"
+    );
     // The string term is what carries the 2D fundamental.
     assert!(f2 > 4.0 * f2_no_ap);
     // 3D without longitudinal motion: within 10 % of 2D (a sin(πz/L) shape, but clamped ends).
     assert!((f3_no_uz - f2).abs() < 0.10 * f2, "{f3_no_uz} vs {f2}");
     // Longitudinal motion softens the 3D fold.
     assert!(f3_free < f3_no_uz);
+}
+
+#[test]
+fn the_fourier_section_matches_the_3d_fold_between_diaphragms() {
+    // u, v ∝ sin(πz/L), w ∝ cos(πz/L) is exact for ends with u = v = 0 and w free;
+    // the 3D fold with those end conditions is an independent discretisation of it.
+    let profile = LayerProfile::default_profile();
+    let p = Parameters::default();
+    let mats = [0, 1, 2].map(|l| p.material(LEFT, l));
+    let f2 = fold_modes(&profile, &spec(Dim::Two, 4e-4, 0.0, ApModel::Fourier), 3)
+        .unwrap()
+        .modes
+        .frequencies_hz();
+    let section = mesh_section(&profile, 4e-4).unwrap();
+    let tets = extrude(&section, p.fold_length, 14);
+    let mut lateral = vec![false; tets.nodes.len()];
+    for k in 0..tets.levels {
+        section
+            .fixed_nodes
+            .iter()
+            .for_each(|&n| lateral[tets.node_at(k, n)] = true);
+    }
+    let end = |n: usize| n / tets.per_level == 0 || n / tets.per_level == tets.levels - 1;
+    let diaphragm = DofMap::with_fixed(tets.nodes.len(), 3, |n, c| lateral[n] || (end(n) && c < 2));
+    let (k, m) = tet_matrices(&tets, &diaphragm, &mats);
+    let f3 = lowest_modes(&k, &m, 1).unwrap().frequencies_hz()[0];
+    eprintln!(
+        "Fourier section {:.2} Hz, 3D between diaphragms {f3:.2} Hz",
+        f2[0]
+    );
+    // The 3D tetrahedra are stiffer at this size (they converge from above): a few per cent.
+    assert!(f3 >= f2[0] && f3 < 1.05 * f2[0], "{f3} vs {}", f2[0]);
 }

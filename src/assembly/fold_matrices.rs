@@ -39,6 +39,31 @@ pub fn tri_matrices(
     (k, m)
 }
 
+/// 2.5D section, three DOFs (U, V, W) per node, with the z-functions `z`
+/// (diaphragm or clamped ends); see `tri3::section_stiffness`.
+pub fn tri_section_matrices(
+    mesh: &TriMesh,
+    dofs: &DofMap,
+    materials: &[TransverselyIsotropic; 3],
+    z: &tri3::ZModes,
+) -> (SymMatrix, SymMatrix) {
+    let elems: Vec<[Option<usize>; 9]> = mesh
+        .triangles
+        .iter()
+        .map(|t| dofs.element_eqs::<9>(t))
+        .collect();
+    let pattern = SparsePattern::new(dofs, &elems);
+    let d: Vec<_> = materials.iter().map(|m| m.stiffness_3d()).collect();
+    let coords = |e: usize| mesh.triangles[e].map(|n| mesh.nodes[n]);
+    let k = pattern.assemble(&elems, |e| {
+        tri3::section_stiffness(&coords(e), &d[mesh.layers[e] as usize], z)
+    });
+    let m = pattern.assemble(&elems, |e| {
+        tri3::mass_shaped_3(&coords(e), z.mass_weight) * materials[mesh.layers[e] as usize].rho
+    });
+    (k, m)
+}
+
 /// 3D: Bᵀ D B V with the transversely isotropic D of each tetrahedron's layer.
 pub fn tet_matrices(
     mesh: &TetMesh,

@@ -3,7 +3,7 @@
 use super::CliResult;
 use crate::assembly::SymMatrix;
 use crate::mesh::{write_tet_vtu, write_vtu, VtuField};
-use crate::modal::{fold_modes, plot_mode_outlines, Dim, FoldMesh, FoldModal, ModalSpec};
+use crate::modal::{fold_modes, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal, ModalSpec};
 use crate::model::pair::load_profile;
 use crate::model::{Simulation, LEFT};
 use std::io::Write;
@@ -24,9 +24,11 @@ pub struct ModalArgs {
     /// (the thesis's converged mesh had 7,314).
     #[arg(long, default_value_t = 1.0e-3)]
     pub z_size: f64,
-    /// 2D: without the anterior–posterior term.
-    #[arg(long)]
-    pub no_ap_term: bool,
+    /// 2D: the anterior–posterior model: none, string (G_z (π/L)² ∫NᵀN dA, as the
+    /// FMU), fourier (u, v ∝ sin(πz/L), w ∝ cos(πz/L): diaphragm ends) or clamped
+    /// (u, v ∝ sin(πz/L), w ∝ sin(2πz/L): a Ritz model of clamped ends).
+    #[arg(long, default_value = "string")]
+    pub ap: String,
     /// Material and geometry parameters as NAME=VALUE (as `simulate --set`).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -51,7 +53,7 @@ pub fn spec_from(
     dim: Dim,
     mesh_size: f64,
     z_size: f64,
-    ap_term: bool,
+    ap: ApModel,
 ) -> ModalSpec {
     let p = &sim.params;
     ModalSpec {
@@ -60,7 +62,7 @@ pub fn spec_from(
         z_size,
         materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
         length: p.fold_length,
-        ap_term,
+        ap,
     }
 }
 
@@ -77,7 +79,16 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     if a.convergence {
         return convergence(&sim, &profile, a);
     }
-    let spec = spec_from(&sim, dim, a.mesh_size, a.z_size, !a.no_ap_term);
+    let ap = match a.ap.as_str() {
+        "none" => ApModel::None,
+        "string" => ApModel::String,
+        "fourier" => ApModel::Fourier,
+        "clamped" => ApModel::Clamped,
+        other => {
+            return Err(format!("--ap {other}: must be none, string, fourier or clamped").into())
+        }
+    };
+    let spec = spec_from(&sim, dim, a.mesh_size, a.z_size, ap);
     let r = fold_modes(&profile, &spec, a.modes)?;
     let f = r.modes.frequencies_hz();
     println!(
@@ -96,7 +107,7 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         "dofs": r.dofs.n_free(),
         "mesh_size_m": a.mesh_size,
         "z_size_m": if dim == Dim::Three { Some(a.z_size) } else { None },
-        "ap_term": dim == Dim::Two && !a.no_ap_term,
+        "ap_model": if dim == Dim::Two { Some(a.ap.as_str()) } else { None },
         "frequencies_hz": f,
         "eigenvalues_rad2_per_s2": r.modes.eigenvalues,
         "assembly_seconds": r.assembly_seconds,
@@ -135,7 +146,11 @@ fn convergence(
     let bar = indicatif::ProgressBar::new(CONVERGENCE_SERIES.len() as u64);
     let mut rows: Vec<(usize, f64, Vec<f64>, f64)> = vec![];
     for &h in &CONVERGENCE_SERIES {
-        let r = fold_modes(profile, &spec_from(sim, Dim::Three, h, 2.0 * h, false), 4)?;
+        let r = fold_modes(
+            profile,
+            &spec_from(sim, Dim::Three, h, 2.0 * h, ApModel::None),
+            4,
+        )?;
         rows.push((
             r.dofs.n_free(),
             h,

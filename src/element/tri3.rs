@@ -49,6 +49,107 @@ pub fn mass_shaped(p: &[[f64; 2]; 3], thickness: f64) -> Mat6 {
     })
 }
 
+pub type Mat9 = SMatrix<f64, 9, 9>;
+
+/// Functions of z of a 2.5D (Kantorovich–Ritz) section: u, v = (U, V)(x, y)·f(z),
+/// w = W(x, y)·g(z), and the Gram matrix G[a][b] = ∫₀ᴸ φ_a φ_b dz of
+/// φ = (f, f′, g, g′), with ∫ f² = ∫ g² (the mass weight of every component).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ZModes {
+    pub gram: [[f64; 4]; 4],
+    /// ∫ f² dz = ∫ g² dz.
+    pub mass_weight: f64,
+}
+
+impl ZModes {
+    /// Diaphragm ends (u = v = 0, w free): f = sin kz, g = cos kz, k = π/L. Exact 3D
+    /// elasticity for such a prism; the z-integrals decouple (L/2 each).
+    pub fn diaphragm(length: f64) -> Self {
+        let (k, h) = (std::f64::consts::PI / length, length / 2.0);
+        // φ = (sin, k cos, cos, −k sin)
+        let gram = [
+            [h, 0.0, 0.0, -k * h],
+            [0.0, k * k * h, k * h, 0.0],
+            [0.0, k * h, h, 0.0],
+            [-k * h, 0.0, 0.0, k * k * h],
+        ];
+        Self {
+            gram,
+            mass_weight: h,
+        }
+    }
+
+    /// Clamped ends (u = v = w = 0): f = sin kz, g = sin 2kz, k = π/L. A Ritz
+    /// approximation of the clamped 3D fold, hence an upper bound on its frequencies,
+    /// that lets w relax the longitudinal shear (which the string term forbids).
+    pub fn clamped(length: f64) -> Self {
+        let (k, h) = (std::f64::consts::PI / length, length / 2.0);
+        // φ = (sin kz, k cos kz, sin 2kz, 2k cos 2kz); ∫ sin a cos 2a da = −2/3,
+        // ∫ cos a sin 2a da = 4/3 over [0, π], the rest orthogonal.
+        let (fgp, fpg) = (2.0 * -2.0 / 3.0, 4.0 / 3.0);
+        let gram = [
+            [h, 0.0, 0.0, fgp],
+            [0.0, k * k * h, fpg, 0.0],
+            [0.0, fpg, h, 0.0],
+            [fgp, 0.0, 0.0, 4.0 * k * k * h],
+        ];
+        Self {
+            gram,
+            mass_weight: h,
+        }
+    }
+}
+
+/// Stiffness of the 2.5D section element, DOFs (U, V, W) per node:
+/// K = Σ_ab G[a][b] ∫ B_aᵀ D B_b dA with the strain parts
+/// B_f (ε_xx = U_x, ε_yy = V_y, γ_xy = U_y + V_x), B_f′ (γ_yz = V, γ_zx = U),
+/// B_g (γ_yz = W_y, γ_zx = W_x), B_g′ (ε_zz = W). The N-valued parts are linear,
+/// so the three-mid-edge-point rule (exact for quadratics) integrates exactly.
+pub fn section_stiffness(p: &[[f64; 2]; 3], D: &nalgebra::Matrix6<f64>, z: &ZModes) -> Mat9 {
+    let (B2, area) = strain_displacement(p);
+    let dx = |i: usize| B2[(0, 2 * i)];
+    let dy = |i: usize| B2[(1, 2 * i + 1)];
+    let mut ke = Mat9::zeros();
+    for q in 0..3 {
+        let n = |i: usize| if i == q || i == (q + 1) % 3 { 0.5 } else { 0.0 };
+        let mut parts = [SMatrix::<f64, 6, 9>::zeros(); 4];
+        for i in 0..3 {
+            let (u, v, w) = (3 * i, 3 * i + 1, 3 * i + 2);
+            parts[0][(0, u)] = dx(i);
+            parts[0][(1, v)] = dy(i);
+            parts[0][(5, u)] = dy(i);
+            parts[0][(5, v)] = dx(i);
+            parts[1][(3, v)] = n(i);
+            parts[1][(4, u)] = n(i);
+            parts[2][(3, w)] = dy(i);
+            parts[2][(4, w)] = dx(i);
+            parts[3][(2, w)] = n(i);
+        }
+        for a in 0..4 {
+            for b in 0..4 {
+                if z.gram[a][b] != 0.0 {
+                    ke += parts[a].transpose() * D * parts[b] * (z.gram[a][b] * area / 3.0);
+                }
+            }
+        }
+    }
+    ke
+}
+
+/// ∫ Nᵀ N dA · t for three components per node (the Fourier element's mass shape).
+pub fn mass_shaped_3(p: &[[f64; 2]; 3], thickness: f64) -> Mat9 {
+    let f = 0.5 * twice_area(p) * thickness / 12.0;
+    Mat9::from_fn(|r, c| {
+        if r % 3 != c % 3 {
+            0.0
+        } else if r / 3 == c / 3 {
+            2.0 * f
+        } else {
+            f
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -106,6 +207,36 @@ mod tests {
         let (B, _) = strain_displacement(&TRI);
         let eps = B * q;
         assert!((eps - nalgebra::Vector3::new(a, e, b + c)).norm() < 1e-14);
+    }
+
+    #[test]
+    fn section_element_contains_plane_strain_and_the_string_term() {
+        // With w ≡ 0 the (U, V) block is ∫ f² × plane strain + ∫ f′² × G_z ∫NᵀN:
+        // exactly the 2D element with the string term, per L/2.
+        let m = TransverselyIsotropic {
+            e_p: 2e3,
+            nu_p: 0.3,
+            e_z: 40e3,
+            nu_zp: 0.3,
+            g_z: 10e3,
+            rho: 1030.0,
+        };
+        let length = 0.014;
+        for z in [ZModes::diaphragm(length), ZModes::clamped(length)] {
+            let ks = section_stiffness(&TRI, &m.stiffness_3d(), &z);
+            let k = std::f64::consts::PI / length;
+            let string =
+                stiffness(&TRI, &m.plane_strain(), 1.0) + mass_shaped(&TRI, 1.0) * (m.g_z * k * k);
+            for i in 0..6 {
+                for j in 0..6 {
+                    let (a, b) = (3 * (i / 2) + i % 2, 3 * (j / 2) + j % 2);
+                    assert!(
+                        (ks[(a, b)] - z.mass_weight * string[(i, j)]).abs() < 1e-9 * ks.norm(),
+                        "{i} {j}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

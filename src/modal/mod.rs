@@ -6,12 +6,29 @@ mod outline;
 
 pub use outline::{boundary_loop, plot_mode_outlines};
 
-use crate::assembly::{tet_matrices, tri_matrices, DofMap, SymMatrix};
+use crate::assembly::{tet_matrices, tri_matrices, tri_section_matrices, DofMap, SymMatrix};
+use crate::element::tri3::ZModes;
 use crate::geometry::LayerProfile;
 use crate::material::TransverselyIsotropic;
 use crate::mesh::{extrude, mesh_section, TetMesh, TriMesh};
 use crate::solver::{lowest_modes, Modes};
 use std::time::Instant;
+
+/// How a 2D section stands in for the fold's anterior–posterior extent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ApModel {
+    /// Plane strain alone.
+    None,
+    /// Plane strain plus the string term G_z (π/L)² ∫NᵀN dA (Alipour et al. 2000;
+    /// PARAMETERS.md); no motion along z.
+    String,
+    /// The Fourier section: u, v ∝ sin(πz/L), w ∝ cos(πz/L), three DOFs per
+    /// node, exact 3D elasticity between diaphragm ends (u = v = 0, w free).
+    Fourier,
+    /// The clamped Ritz section: u, v ∝ sin(πz/L), w ∝ sin(2πz/L), three DOFs
+    /// per node: admissible for clamped ends, so an upper bound of the 3D fold.
+    Clamped,
+}
 
 /// 2D plane strain or 3D.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,8 +47,8 @@ pub struct ModalSpec {
     pub materials: [TransverselyIsotropic; 3],
     /// Fold length L [m] (3D extrusion length, 2D thickness).
     pub length: f64,
-    /// 2D only: add G_z (π/L)² ∫NᵀN dA.
-    pub ap_term: bool,
+    /// 2D only: the anterior–posterior model.
+    pub ap: ApModel,
 }
 
 pub enum FoldMesh {
@@ -67,9 +84,25 @@ pub fn fold_modes(
     let t0 = Instant::now();
     let section = mesh_section(profile, spec.section_size).map_err(|e| e.to_string())?;
     let (mesh, dofs, (k, m)) = match spec.dim {
+        Dim::Two if matches!(spec.ap, ApModel::Fourier | ApModel::Clamped) => {
+            let dofs = DofMap::new(section.nodes.len(), 3, &section.fixed_nodes);
+            let z = if spec.ap == ApModel::Fourier {
+                ZModes::diaphragm(spec.length)
+            } else {
+                ZModes::clamped(spec.length)
+            };
+            let km = tri_section_matrices(&section, &dofs, &spec.materials, &z);
+            (FoldMesh::Two(section.clone()), dofs, km)
+        }
         Dim::Two => {
             let dofs = DofMap::new(section.nodes.len(), 2, &section.fixed_nodes);
-            let km = tri_matrices(&section, &dofs, &spec.materials, spec.length, spec.ap_term);
+            let km = tri_matrices(
+                &section,
+                &dofs,
+                &spec.materials,
+                spec.length,
+                spec.ap == ApModel::String,
+            );
             (FoldMesh::Two(section.clone()), dofs, km)
         }
         Dim::Three => {

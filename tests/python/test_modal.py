@@ -32,7 +32,7 @@ def test_3d_frequencies_match_scipy_eigsh_on_the_exported_matrices(cli_path, tmp
 
 def test_modal_writes_json_vtu_and_png(cli_path, tmp_path):
     ours = run_modal(cli_path, tmp_path, '--dim', '2', '--modes', '4')
-    assert len(ours['frequencies_hz']) == 4 and ours['ap_term']
+    assert len(ours['frequencies_hz']) == 4 and ours['ap_model'] == 'string'
     assert np.all(np.diff(ours['frequencies_hz']) >= 0)
     assert (tmp_path / 'modes.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
     vtu = (tmp_path / 'modes.vtu').read_text()
