@@ -1,7 +1,7 @@
 //! `vocalfold mesh`: one fold's section as VTU, with its size and quality.
 
 use super::CliResult;
-use crate::mesh::{mesh_section, write_vtu};
+use crate::mesh::{extrude, mesh_section, write_tet_vtu, write_vtu};
 use crate::model::pair::load_profile;
 use std::path::PathBuf;
 
@@ -15,6 +15,12 @@ pub struct MeshArgs {
     pub profile: String,
     #[arg(long, default_value = "results/mesh.vtu")]
     pub out: PathBuf,
+    /// 2 (section) or 3 (the section extruded along z over the fold length).
+    #[arg(long, default_value_t = 2)]
+    pub dim: u8,
+    /// Element length along z [m] (3D).
+    #[arg(long, default_value_t = 1.0e-3)]
+    pub z_size: f64,
 }
 
 pub fn mesh(a: &MeshArgs) -> CliResult {
@@ -22,6 +28,19 @@ pub fn mesh(a: &MeshArgs) -> CliResult {
     let m = mesh_section(&profile, a.mesh_size)?;
     if let Some(dir) = a.out.parent() {
         std::fs::create_dir_all(dir)?;
+    }
+    if a.dim == 3 {
+        let length = crate::model::Parameters::default().fold_length;
+        let t = extrude(&m, length, crate::modal::z_layers(length, a.z_size));
+        write_tet_vtu(&a.out, &t, &[])?;
+        println!(
+            "{} nodes, {} tetrahedra, {} free DOFs (lateral face, anterior and posterior planes fixed), wrote {}",
+            t.nodes.len(),
+            t.tets.len(),
+            3 * (t.nodes.len() - t.fixed_nodes.len()),
+            a.out.display()
+        );
+        return Ok(());
     }
     write_vtu(&a.out, &m, &[])?;
     println!(
