@@ -60,9 +60,6 @@ impl SparseCholesky {
         };
         let amd = analyse(SymmetricOrdering::Amd)?;
         let natural = analyse(SymmetricOrdering::Identity)?;
-        if std::env::var_os("VOCALFOLD_DEBUG_FILL").is_some() {
-            eprintln!("fill: AMD {} natural {}", amd.len_val(), natural.len_val());
-        }
         Ok(Arc::new(if natural.len_val() < amd.len_val() {
             natural
         } else {
