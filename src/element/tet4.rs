@@ -40,16 +40,7 @@ pub fn stiffness(p: &[[f64; 3]; 4], D: &Matrix6<f64>) -> Mat12 {
 /// ∫ Nᵀ N dV = (V/20)(1 + δ_ij) ⊗ I₃ (thesis eq. 2.32); times ρ, the consistent mass.
 pub fn mass_shaped(p: &[[f64; 3]; 4]) -> Mat12 {
     let (_, v) = strain_displacement(p);
-    let f = v.abs() / 20.0;
-    Mat12::from_fn(|r, c| {
-        if r % 3 != c % 3 {
-            0.0
-        } else if r / 3 == c / 3 {
-            2.0 * f
-        } else {
-            f
-        }
-    })
+    super::simplex_mass::<12>(3, v.abs() / 20.0)
 }
 
 #[cfg(test)]

@@ -37,16 +37,7 @@ pub fn stiffness(p: &[[f64; 2]; 3], D: &Matrix3<f64>, thickness: f64) -> Mat6 {
 /// Times ρ it is the consistent mass; times G_z (π/L)² it is the
 /// anterior–posterior string term.
 pub fn mass_shaped(p: &[[f64; 2]; 3], thickness: f64) -> Mat6 {
-    let f = 0.5 * twice_area(p) * thickness / 12.0;
-    Mat6::from_fn(|r, c| {
-        if r % 2 != c % 2 {
-            0.0
-        } else if r == c {
-            2.0 * f
-        } else {
-            f
-        }
-    })
+    super::simplex_mass::<6>(2, 0.5 * twice_area(p) * thickness / 12.0)
 }
 
 pub type Mat9 = SMatrix<f64, 9, 9>;
@@ -138,16 +129,7 @@ pub fn section_stiffness(p: &[[f64; 2]; 3], D: &nalgebra::Matrix6<f64>, z: &ZMod
 
 /// ∫ Nᵀ N dA · t for three components per node (the Fourier element's mass shape).
 pub fn mass_shaped_3(p: &[[f64; 2]; 3], thickness: f64) -> Mat9 {
-    let f = 0.5 * twice_area(p) * thickness / 12.0;
-    Mat9::from_fn(|r, c| {
-        if r % 3 != c % 3 {
-            0.0
-        } else if r / 3 == c / 3 {
-            2.0 * f
-        } else {
-            f
-        }
-    })
+    super::simplex_mass::<9>(3, 0.5 * twice_area(p) * thickness / 12.0)
 }
 
 #[cfg(test)]
@@ -158,7 +140,7 @@ mod tests {
 
     const TRI: [[f64; 2]; 3] = [[0.1, 0.2], [1.3, 0.4], [0.5, 1.1]];
 
-    fn d() -> Matrix3<f64> {
+    fn material() -> TransverselyIsotropic {
         TransverselyIsotropic {
             e_p: 2e3,
             nu_p: 0.3,
@@ -167,7 +149,10 @@ mod tests {
             g_z: 10e3,
             rho: 1030.0,
         }
-        .plane_strain()
+    }
+
+    fn d() -> Matrix3<f64> {
+        material().plane_strain()
     }
 
     #[test]
@@ -213,14 +198,7 @@ mod tests {
     fn section_element_contains_plane_strain_and_the_string_term() {
         // With w ≡ 0 the (U, V) block is ∫ f² × plane strain + ∫ f′² × G_z ∫NᵀN:
         // exactly the 2D element with the string term, per L/2.
-        let m = TransverselyIsotropic {
-            e_p: 2e3,
-            nu_p: 0.3,
-            e_z: 40e3,
-            nu_zp: 0.3,
-            g_z: 10e3,
-            rho: 1030.0,
-        };
+        let m = material();
         let length = 0.014;
         for z in [ZModes::diaphragm(length), ZModes::clamped(length)] {
             let ks = section_stiffness(&TRI, &m.stiffness_3d(), &z);
