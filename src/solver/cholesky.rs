@@ -54,17 +54,43 @@ impl SparseCholesky {
     /// numbered level by level along z, the natural order is a band of two
     /// levels and gives about half AMD's fill (measured on the cantilever beam).
     pub fn analyse(a: &SymMatrix) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
+        Self::analyse_with(a, None)
+    }
+
+    /// As `analyse`, with a further candidate ordering (`order[new] = old`, e.g.
+    /// nested dissection from the mesh geometry); the least fill wins.
+    pub fn analyse_with(
+        a: &SymMatrix,
+        candidate: Option<&[usize]>,
+    ) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
         let analyse = |ord| {
             factorize_symbolic_cholesky(a.mat.symbolic(), Side::Lower, ord, Default::default())
                 .map_err(|e| CholeskyError::Generic(format!("{e:?}")))
         };
-        let amd = analyse(SymmetricOrdering::Amd)?;
+        let mut best = analyse(SymmetricOrdering::Amd)?;
         let natural = analyse(SymmetricOrdering::Identity)?;
-        Ok(Arc::new(if natural.len_val() < amd.len_val() {
-            natural
-        } else {
-            amd
-        }))
+        if natural.len_val() < best.len_val() {
+            best = natural;
+        }
+        if let Some(fwd) = candidate {
+            if fwd.len() != a.n() {
+                return Err(CholeskyError::Generic(format!(
+                    "ordering of length {} for n = {}",
+                    fwd.len(),
+                    a.n()
+                )));
+            }
+            let mut inv = vec![0usize; fwd.len()];
+            for (new, &old) in fwd.iter().enumerate() {
+                inv[old] = new;
+            }
+            let perm = faer::perm::PermRef::new_checked(fwd, &inv, fwd.len());
+            let custom = analyse(SymmetricOrdering::Custom(perm))?;
+            if custom.len_val() < best.len_val() {
+                best = custom;
+            }
+        }
+        Ok(Arc::new(best))
     }
 
     /// Factors `a`, which must have the pattern `symbolic` was made from.

@@ -3,9 +3,12 @@
 mod cholesky;
 mod modal;
 mod newmark;
+mod ordering;
 
 pub use cholesky::{CholeskyError, SparseCholesky};
 pub use modal::{
-    backward_error, dense_modes, lanczos_modes, lowest_modes, ModalError, Modes, DENSE_LIMIT,
+    backward_error, dense_modes, lanczos_modes, lanczos_modes_ordered, lowest_modes,
+    lowest_modes_ordered, ModalError, Modes, DENSE_LIMIT,
 };
 pub use newmark::{Newmark, NewmarkError, NewmarkState, Rayleigh};
+pub use ordering::nested_dissection;

@@ -144,6 +144,17 @@ pub fn lanczos_modes(
     count: usize,
     shift: f64,
 ) -> Result<Modes, ModalError> {
+    lanczos_modes_ordered(k, m, count, shift, None)
+}
+
+/// As `lanczos_modes`, offering the Cholesky analysis a candidate ordering.
+pub fn lanczos_modes_ordered(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    count: usize,
+    shift: f64,
+    ordering: Option<&[usize]>,
+) -> Result<Modes, ModalError> {
     let n = k.n();
     if count > n {
         return Err(ModalError::TooManyModes { asked: count, n });
@@ -154,39 +165,73 @@ pub fn lanczos_modes(
         SymMatrix::combine(&[(1.0, k), (-shift, m)])
     };
     let factor = SparseCholesky::factor(
-        SparseCholesky::analyse(&shifted).map_err(ModalError::Factor)?,
+        SparseCholesky::analyse_with(&shifted, ordering).map_err(ModalError::Factor)?,
         &shifted,
     )
     .map_err(ModalError::Factor)?;
     let mut work = factor.workspace();
-    let mut krylov = (2 * count + 20).max(40).min(n);
-    loop {
-        match lanczos_run(k, m, &factor, &mut work, count, shift, krylov)? {
-            Ok(modes) => return Ok(modes),
-            Err(worst) if krylov >= n.min(MAX_KRYLOV) => {
-                return Err(ModalError::NotConverged {
-                    modes: count,
-                    krylov,
-                    worst_backward_error: worst,
-                })
-            }
-            Err(_) => krylov = (2 * krylov).min(n).min(MAX_KRYLOV),
-        }
-    }
+    lanczos_grow(k, m, &factor, &mut work, count, shift)
 }
 
-/// One Lanczos run with a Krylov space of `steps`: the modes, or the worst residual.
-#[allow(clippy::too_many_arguments)]
-fn lanczos_run(
+/// Steps between convergence checks of the growing Krylov space.
+const CHECK_EVERY: usize = 10;
+
+/// Ritz pairs (λ, vector) of the wanted `count` modes from the tridiagonal
+/// T = tridiag(β, α, β) and the basis `q`, with the Lanczos residual estimate
+/// |β_last s_last,i| / |θ_i| of each.
+fn ritz(
+    alpha: &[f64],
+    beta: &[f64],
+    q: &[Vec<f64>],
+    count: usize,
+    shift: f64,
+    with_vectors: bool,
+) -> (Vec<f64>, Vec<Vec<f64>>, f64) {
+    let s = alpha.len();
+    let t = nalgebra::DMatrix::from_fn(s, s, |i, j| {
+        if i == j {
+            alpha[i]
+        } else if i + 1 == j {
+            beta[i]
+        } else if j + 1 == i {
+            beta[j]
+        } else {
+            0.0
+        }
+    });
+    let eig = t.symmetric_eigen();
+    let mut order: Vec<usize> = (0..s).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a])); // largest θ first
+    let b_last = if beta.len() >= s { beta[s - 1] } else { 0.0 };
+    let (mut lambdas, mut vectors, mut estimate) = (Vec::new(), Vec::new(), 0.0f64);
+    for &i in order.iter().take(count) {
+        let theta = eig.eigenvalues[i];
+        estimate = estimate.max((b_last * eig.eigenvectors[(s - 1, i)]).abs() / theta.abs());
+        lambdas.push(shift + 1.0 / theta);
+        if with_vectors {
+            let mut x = vec![0.0; q[0].len()];
+            for (c, qc) in q.iter().enumerate().take(s) {
+                let sc = eig.eigenvectors[(c, i)];
+                x.iter_mut().zip(qc).for_each(|(xi, qi)| *xi += sc * qi);
+            }
+            vectors.push(x);
+        }
+    }
+    (lambdas, vectors, estimate)
+}
+
+/// Lanczos with full reorthogonalisation, the Krylov space grown (never
+/// restarted) until the wanted Ritz pairs pass the backward-error test.
+fn lanczos_grow(
     k: &SymMatrix,
     m: &SymMatrix,
     factor: &SparseCholesky,
     work: &mut faer::dyn_stack::MemBuffer,
     count: usize,
     shift: f64,
-    steps: usize,
-) -> Result<Result<Modes, f64>, ModalError> {
+) -> Result<Modes, ModalError> {
     let n = k.n();
+    let limit = n.min(MAX_KRYLOV);
     let m_times = |x: &[f64]| {
         let mut y = vec![0.0; n];
         m.mul_add(x, 1.0, &mut y);
@@ -213,90 +258,77 @@ fn lanczos_run(
 
     let (mut q, mut mq) = (vec![v], vec![mv]);
     let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
-    for j in 0..steps {
+    let mut worst = f64::INFINITY;
+    loop {
+        let j = alpha.len();
         let mut w = mq[j].clone();
         factor.solve_in_place(&mut w, work);
         let a = dot(&w, &mq[j]);
         alpha.push(a);
-        for (i, qi) in q.iter().enumerate() {
-            let c = if i == j {
-                a
-            } else if i + 1 == j {
-                beta[i]
-            } else {
-                0.0
-            };
-            if c != 0.0 {
-                w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
-            }
-        }
-        // Full reorthogonalisation, twice ("twice is enough").
+        // Full reorthogonalisation against the whole basis, twice ("twice is enough");
+        // it also removes the α q_j and β q_{j−1} components of the three-term recurrence.
         for _ in 0..2 {
             for (qi, mqi) in q.iter().zip(&mq) {
                 let c = dot(&w, mqi);
                 w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
             }
         }
-        if j + 1 == steps {
-            break;
-        }
         let mw = m_times(&w);
         let b = dot(&w, &mw).max(0.0).sqrt();
-        if b <= 1e-14 * a.abs() {
-            break; // invariant subspace: the Ritz values are exact
+        let invariant = b <= 1e-14 * a.abs();
+        let size = alpha.len();
+        if size >= count && (size % CHECK_EVERY == 0 || invariant || size == limit) {
+            if !invariant {
+                beta.push(b);
+            }
+            let (_, _, estimate) = ritz(&alpha, &beta, &q, count, shift, false);
+            if estimate < 1e-3 * TOLERANCE.sqrt() || invariant || size == limit {
+                let (lambdas, vectors, _) = ritz(&alpha, &beta, &q, count, shift, true);
+                worst = lambdas
+                    .iter()
+                    .zip(&vectors)
+                    .map(|(&l, x)| backward_error(k, m, l, x))
+                    .fold(0.0, f64::max);
+                if worst <= TOLERANCE {
+                    return Ok(Modes {
+                        eigenvalues: lambdas,
+                        vectors,
+                    });
+                }
+            }
+            if !invariant {
+                beta.pop();
+            }
+        }
+        if invariant || size == limit {
+            return Err(ModalError::NotConverged {
+                modes: count,
+                krylov: size,
+                worst_backward_error: worst,
+            });
         }
         beta.push(b);
         q.push(w.iter().map(|x| x / b).collect());
         mq.push(mw.iter().map(|x| x / b).collect());
     }
-    let s = alpha.len();
-    if s < count {
-        return Err(ModalError::TooManyModes { asked: count, n: s });
-    }
-    let t = nalgebra::DMatrix::from_fn(s, s, |i, j| {
-        if i == j {
-            alpha[i]
-        } else if i + 1 == j {
-            beta[i]
-        } else if j + 1 == i {
-            beta[j]
-        } else {
-            0.0
-        }
-    });
-    let eig = t.symmetric_eigen();
-    let mut order: Vec<usize> = (0..s).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a])); // largest θ first
-    let mut modes = Modes {
-        eigenvalues: Vec::with_capacity(count),
-        vectors: Vec::with_capacity(count),
-    };
-    let mut worst: f64 = 0.0;
-    for &i in order.iter().take(count) {
-        let theta = eig.eigenvalues[i];
-        let lambda = shift + 1.0 / theta;
-        let mut x = vec![0.0; n];
-        for (c, qc) in q.iter().enumerate().take(s) {
-            let sc = eig.eigenvectors[(c, i)];
-            x.iter_mut().zip(qc).for_each(|(xi, qi)| *xi += sc * qi);
-        }
-        worst = worst.max(backward_error(k, m, lambda, &x));
-        modes.eigenvalues.push(lambda);
-        modes.vectors.push(x);
-    }
-    Ok(if worst <= TOLERANCE {
-        Ok(modes)
-    } else {
-        Err(worst)
-    })
 }
 
 /// The lowest `count` modes: dense up to `DENSE_LIMIT` DOFs, Lanczos above.
 pub fn lowest_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, ModalError> {
+    lowest_modes_ordered(k, m, count, None)
+}
+
+/// As `lowest_modes`, offering the sparse path a candidate ordering.
+pub fn lowest_modes_ordered(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    count: usize,
+    ordering: Option<&[usize]>,
+) -> Result<Modes, ModalError> {
     if k.n() <= DENSE_LIMIT {
         dense_modes(k, m, count)
     } else {
-        lanczos_modes(k, m, count, 0.0)
+        lanczos_modes_ordered(k, m, count, 0.0, ordering)
     }
 }
 
