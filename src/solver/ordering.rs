@@ -56,7 +56,7 @@ fn dissect(
     }
     // (separator size, A, B without the separator, separator) of the best axis.
     let mut best: Option<Split> = None;
-    for axis in 0..3 {
+    for axis in [0usize, 1, 2] {
         let coord = |n: usize| points[n][axis];
         let mut coords: Vec<f64> = nodes.iter().map(|&n| coord(n)).collect();
         let mid = coords.len() / 2;
@@ -86,5 +86,58 @@ fn dissect(
             out.extend(sep);
         }
         None => out.extend(nodes),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::tet_matrices;
+    use crate::geometry::LayerProfile;
+    use crate::mesh::{extrude, mesh_section};
+    use crate::model::{Parameters, LEFT};
+    use crate::solver::SparseCholesky;
+    use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, SymmetricOrdering};
+    use faer::Side;
+
+    #[test]
+    fn nested_dissection_is_a_permutation_that_fills_less_than_amd_and_solves() {
+        let section = mesh_section(&LayerProfile::default_profile(), 3.5e-4).unwrap();
+        let mesh = extrude(&section, 0.014, 20);
+        let dofs = DofMap::new(mesh.nodes.len(), 3, &mesh.fixed_nodes);
+        let p = Parameters::default();
+        let (k, _) = tet_matrices(&mesh, &dofs, &[0, 1, 2].map(|l| p.material(LEFT, l)));
+        let order = nested_dissection(&mesh.nodes, &dofs, &k);
+        let mut seen = vec![false; k.n()];
+        order.iter().for_each(|&i| seen[i] = true);
+        assert!(order.len() == k.n() && seen.iter().all(|&s| s));
+        let amd = factorize_symbolic_cholesky(
+            k.mat.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            Default::default(),
+        )
+        .unwrap();
+        let symbolic = SparseCholesky::analyse_with(&k, Some(&order)).unwrap();
+        assert!(
+            symbolic.len_val() < amd.len_val(),
+            "ND {} vs AMD {}",
+            symbolic.len_val(),
+            amd.len_val()
+        );
+        // The factor with that ordering solves K x = b.
+        let factor = SparseCholesky::factor(symbolic, &k).unwrap();
+        let x: Vec<f64> = (0..k.n())
+            .map(|i| ((i * 7919) % 101) as f64 / 101.0 - 0.5)
+            .collect();
+        let mut b = vec![0.0; k.n()];
+        k.mul_add(&x, 1.0, &mut b);
+        factor.solve_in_place(&mut b, &mut factor.workspace());
+        let err = b
+            .iter()
+            .zip(&x)
+            .map(|(a, c)| (a - c).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-6, "solution error {err:e}");
     }
 }
