@@ -60,3 +60,26 @@ def test_two_runs_with_the_same_inputs_are_identical(fmu_path, default_run):
     again = fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4, start_values={'p_sub': 800.0})
     for name in default_run.dtype.names:
         assert np.array_equal(default_run[name], again[name]), name
+
+
+def collect_log():
+    messages = []
+
+    def logger(env, instance, status, category, message):
+        messages.append((status, (category or b'').decode(), (message or b'').decode()))
+    return messages, logger
+
+
+def test_errors_reach_the_importer_through_its_logger(fmu_path):
+    messages, logger = collect_log()
+    with pytest.raises(fmpy.fmi1.FMICallException):
+        fmpy.simulate_fmu(fmu_path, stop_time=0.01, start_values={'p_sub': float('nan')}, logger=logger)
+    assert any(s == 3 and c == 'logStatusError' and 'p_sub = NaN' in m for s, c, m in messages), messages
+
+
+def test_a_numerical_blow_up_is_an_error_with_its_time_and_place(fmu_path):
+    # 10 kPa is over ten times phonation pressure: the linear folds leave their range.
+    messages, logger = collect_log()
+    with pytest.raises(fmpy.fmi1.FMICallException):
+        fmpy.simulate_fmu(fmu_path, stop_time=0.05, output_interval=1e-4, start_values={'p_sub': 1e4}, logger=logger)
+    assert any('blew up at t =' in m and 'the state at t =' in m for _, _, m in messages), messages
