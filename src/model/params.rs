@@ -52,6 +52,35 @@ impl std::fmt::Display for ParamError {
 }
 impl std::error::Error for ParamError {}
 
+/// Value references of each layer's constants, in the order
+/// (E_p, E_z, G_z, ν_p, ν_zp, ρ); rows cover, ligament, body.
+const LAYER_VRS: [[u32; 6]; 3] = [
+    [
+        vr::COVER_E_P,
+        vr::COVER_E_Z,
+        vr::COVER_G_Z,
+        vr::COVER_NU_P,
+        vr::COVER_NU_ZP,
+        vr::COVER_RHO,
+    ],
+    [
+        vr::LIGAMENT_E_P,
+        vr::LIGAMENT_E_Z,
+        vr::LIGAMENT_G_Z,
+        vr::LIGAMENT_NU_P,
+        vr::LIGAMENT_NU_ZP,
+        vr::LIGAMENT_RHO,
+    ],
+    [
+        vr::BODY_E_P,
+        vr::BODY_E_Z,
+        vr::BODY_G_Z,
+        vr::BODY_NU_P,
+        vr::BODY_NU_ZP,
+        vr::BODY_RHO,
+    ],
+];
+
 /// Allowed closed range of each real parameter, in its SI unit.
 fn real_range(r: u32) -> Option<(f64, f64)> {
     Some(match r {
@@ -136,12 +165,9 @@ impl Parameters {
             vr::LEFT_STIFFNESS_FACTOR => &mut self.stiffness_factor[0],
             vr::RIGHT_STIFFNESS_FACTOR => &mut self.stiffness_factor[1],
             _ => {
-                let (i, k) = match r {
-                    vr::COVER_E_P..=vr::COVER_RHO => (0, r - vr::COVER_E_P),
-                    vr::LIGAMENT_E_P..=vr::LIGAMENT_RHO => (1, r - vr::LIGAMENT_E_P),
-                    vr::BODY_E_P..=vr::BODY_RHO => (2, r - vr::BODY_E_P),
-                    _ => return None,
-                };
+                let (i, k) = (0..3)
+                    .flat_map(|i| (0..6).map(move |k| (i, k)))
+                    .find(|&(i, k)| LAYER_VRS[i][k] == r)?;
                 let m = &mut self.layers[i];
                 match k {
                     0 => &mut m.e_p,
