@@ -160,3 +160,17 @@ def test_reset_returns_to_defaults(unpacked):
     s.exitInitializationMode()
     s.doStep(0.0, 1e-3)
     s.freeInstance()
+
+
+def test_resources_are_found_through_a_percent_encoded_uri(fmu_path, tmp_path):
+    """A profile named relative to resources/ is read from an FMU unpacked under a path
+    with spaces: fmuResourceLocation arrives as file:///…%20… and must be decoded."""
+    import fmpy
+    d = tmp_path / 'with space' / 'fmu'
+    extract(fmu_path, unzipdir=str(d))
+    r = fmpy.simulate_fmu(str(d), stop_time=0.002, output_interval=1e-4,
+                          start_values={'profile_file': 'default_profile.json'})
+    ref = fmpy.simulate_fmu(fmu_path, stop_time=0.002, output_interval=1e-4)
+    assert np.array_equal(r['Q'], ref['Q'])
+    with pytest.raises(FMICallException):
+        fmpy.simulate_fmu(str(d), stop_time=0.002, start_values={'profile_file': 'missing.json'})
