@@ -129,3 +129,47 @@ fn newmark_converges_at_second_order_on_a_damped_oscillator() {
     assert!((rate - 2.0).abs() < 0.1, "rate {rate}, errors {errors:?}");
     assert!(errors[3] < 1e-3, "finest error {}", errors[3]);
 }
+
+#[test]
+fn stepping_two_systems_together_equals_stepping_each_alone() {
+    let profile = LayerProfile::default_profile();
+    let mesh = mesh_section(&profile, 6e-4).unwrap();
+    let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
+    let defaults = Parameters::default();
+    let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
+    let (k, m) = tri_matrices(&mesh, &dofs, &mats, 0.014, true);
+    let n = k.n();
+    let damping = Rayleigh {
+        alpha: 10.0,
+        beta: 7e-5,
+    };
+    let mut together = Newmark::new(Arc::new(k.clone()), Arc::new(m.clone()), damping).unwrap();
+    let mut alone = Newmark::new(Arc::new(k), Arc::new(m), damping).unwrap();
+    let load = |s: f64| {
+        (0..n)
+            .map(|i| s * ((i % 7) as f64 - 3.0) * 1e-3)
+            .collect::<Vec<f64>>()
+    };
+    let (fa, fb) = (load(1.0), load(-0.6));
+    let mut a1 = alone.initial_state(&fa).unwrap();
+    let mut b1 = alone.initial_state(&fb).unwrap();
+    let (mut a2, mut b2) = (a1.clone(), b1.clone());
+    for _ in 0..50 {
+        alone.step(&mut a1, &fa, 1.0 / 44100.0).unwrap();
+        alone.step(&mut b1, &fb, 1.0 / 44100.0).unwrap();
+        together
+            .step_many(&mut [&mut a2, &mut b2], &[&fa, &fb], 1.0 / 44100.0)
+            .unwrap();
+    }
+    for (x, y) in [(&a1, &a2), (&b1, &b2)] {
+        let scale = x.u.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+        let diff =
+            x.u.iter()
+                .zip(&y.u)
+                .fold(0.0f64, |s, (p, q)| s.max((p - q).abs()));
+        assert!(
+            scale > 0.0 && diff <= 1e-12 * scale,
+            "diff {diff:e} of {scale:e}"
+        );
+    }
+}

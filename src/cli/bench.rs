@@ -52,6 +52,15 @@ pub fn bench(a: &BenchArgs) -> CliResult {
         std::hint::black_box(&mut rhs);
     }
     let solve = t.elapsed().as_secs_f64() / reps as f64;
+    // Both folds' right-hand sides in one two-column solve (a symmetric pair could share its factor).
+    let mut two = [state.folds[0].u.clone(), state.folds[1].u.clone()].concat();
+    let mut work2 = factor.workspace_for(2);
+    let t = Instant::now();
+    for _ in 0..reps {
+        factor.solve_columns_in_place(&mut two, 2, &mut work2);
+        std::hint::black_box(&mut two);
+    }
+    let solve_two = t.elapsed().as_secs_f64() / reps as f64;
     let mut y = vec![0.0; rhs.len()];
     let t = Instant::now();
     for _ in 0..reps {
@@ -80,6 +89,7 @@ pub fn bench(a: &BenchArgs) -> CliResult {
         "us_per_step": per_step * 1e6,
         "real_time_factor_44k1": rtf,
         "us_per_cholesky_solve_one_fold": solve * 1e6,
+        "us_per_two_column_solve_both_folds": solve_two * 1e6,
         "us_per_fused_M_K_matvec_one_fold": matvec * 1e6,
         "us_per_flow_solve": flow * 1e6,
         "share_of_step_in_solves": 2.0 * solve / per_step,

@@ -23,6 +23,7 @@ pub struct FoldSpec<'a> {
     pub damping: Rayleigh,
 }
 
+#[derive(Clone)]
 pub struct Fold {
     pub mesh: TriMesh,
     pub dofs: DofMap,

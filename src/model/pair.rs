@@ -78,6 +78,8 @@ pub struct VocalFoldPair {
     xs: Vec<f64>,
     hs: Vec<f64>,
     forces: [Vec<f64>; 2],
+    /// Both folds have the same matrices: step them together on the left's factor.
+    shared: bool,
 }
 
 /// Reads the profile named by the parameter, relative paths from `base`.
@@ -122,7 +124,12 @@ impl VocalFoldPair {
             })
             .map_err(ModelError::Parameter)
         };
-        let folds = [build(LEFT)?, build(RIGHT)?];
+        // A symmetric pair has one set of matrices: build once, step both folds
+        // with one two-column solve.
+        let shared = p.stiffness_factor[LEFT] == p.stiffness_factor[RIGHT];
+        let left = build(LEFT)?;
+        let right = if shared { left.clone() } else { build(RIGHT)? };
+        let folds = [left, right];
         let forces = [vec![0.0; folds[0].n_dofs()], vec![0.0; folds[1].n_dofs()]];
         Ok(Self {
             flow: FlowParams {
@@ -145,6 +152,7 @@ impl VocalFoldPair {
             xs: Vec::new(),
             hs: Vec::new(),
             forces,
+            shared,
         })
     }
 
@@ -231,13 +239,24 @@ impl VocalFoldPair {
         let mut next = s.clone();
         for k in 0..n {
             self.compute_forces(&next, inputs);
+            let numerical = |e: crate::solver::NewmarkError| ModelError::Numerical(e.to_string());
+            if self.shared {
+                let [left, right] = &mut next.folds;
+                let forces: [&[f64]; 2] = [&self.forces[LEFT], &self.forces[RIGHT]];
+                self.folds[LEFT]
+                    .integrator
+                    .step_many(&mut [left, right], &forces, dt)
+                    .map_err(numerical)?;
+            } else {
+                for side in [LEFT, RIGHT] {
+                    self.folds[side]
+                        .step(&mut next.folds[side], &self.forces[side], dt)
+                        .map_err(numerical)?;
+                }
+            }
             for side in [LEFT, RIGHT] {
-                let fold = &mut self.folds[side];
-                let st = &mut next.folds[side];
-                fold.step(st, &self.forces[side], dt)
-                    .map_err(|e| ModelError::Numerical(e.to_string()))?;
-                let (y0, eq_y) = fold.medial_y();
-                next.n_contact[side] = self.contact.enforce(y0, eq_y, st);
+                let (y0, eq_y) = self.folds[side].medial_y();
+                next.n_contact[side] = self.contact.enforce(y0, eq_y, &mut next.folds[side]);
             }
             next.time = if k + 1 == n {
                 t_end

@@ -125,13 +125,27 @@ impl SparseCholesky {
 
     /// Work buffer for `solve_in_place` with one right-hand side.
     pub fn workspace(&self) -> MemBuffer {
-        MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq))
+        self.workspace_for(1)
+    }
+
+    /// Work buffer for `solve_columns_in_place` with `columns` right-hand sides.
+    pub fn workspace_for(&self, columns: usize) -> MemBuffer {
+        MemBuffer::new(
+            self.symbolic
+                .solve_in_place_scratch::<f64>(columns, Par::Seq),
+        )
     }
 
     /// Solves A x = b in place; `work` comes from `workspace()`.
     pub fn solve_in_place(&self, b: &mut [f64], work: &mut MemBuffer) {
-        let n = b.len();
-        let rhs = MatMut::from_column_major_slice_mut(b, n, 1);
+        self.solve_columns_in_place(b, 1, work);
+    }
+
+    /// Solves A X = B in place for `columns` right-hand sides stored one after
+    /// the other in `b`; `work` comes from `workspace_for(columns)`.
+    pub fn solve_columns_in_place(&self, b: &mut [f64], columns: usize, work: &mut MemBuffer) {
+        let n = self.symbolic.nrows();
+        let rhs = MatMut::from_column_major_slice_mut(b, n, columns);
         LltRef::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
             Conj::No,
             rhs,

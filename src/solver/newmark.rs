@@ -74,7 +74,10 @@ pub struct Newmark {
     symbolic: Arc<SymbolicCholesky<usize>>,
     cache: Vec<(f64, Arc<SparseCholesky>)>,
     work: MemBuffer,
+    /// Right-hand sides, one column per system stepped together.
     rhs: Vec<f64>,
+    /// Work buffer of multi-column solves and its column count.
+    work_many: Option<(usize, MemBuffer)>,
     tmp_m: Vec<f64>,
     tmp_k: Vec<f64>,
 }
@@ -92,6 +95,7 @@ impl Clone for Newmark {
                     .solve_in_place_scratch::<f64>(1, faer::Par::Seq),
             ),
             rhs: self.rhs.clone(),
+            work_many: None,
             tmp_m: self.tmp_m.clone(),
             tmp_k: self.tmp_k.clone(),
         }
@@ -116,6 +120,7 @@ impl Newmark {
             cache: Vec::new(),
             work,
             rhs: vec![0.0; n],
+            work_many: None,
             tmp_m: vec![0.0; n],
             tmp_k: vec![0.0; n],
         })
@@ -180,6 +185,19 @@ impl Newmark {
         f_next: &[f64],
         dt: f64,
     ) -> Result<(), NewmarkError> {
+        self.step_many(&mut [s], &[f_next], dt)
+    }
+
+    /// Advances several systems with this K, M and damping (a symmetric pair of
+    /// folds) by one Δt, each under its own load: one multi-column solve reads the
+    /// factor once for all of them.
+    pub fn step_many(
+        &mut self,
+        states: &mut [&mut NewmarkState],
+        forces: &[&[f64]],
+        dt: f64,
+    ) -> Result<(), NewmarkError> {
+        assert_eq!(states.len(), forces.len());
         let (dt, factor) = self.factor_for(dt)?;
         let (b, g) = (BETA, GAMMA);
         let c0 = 1.0 / (b * dt * dt);
@@ -189,23 +207,37 @@ impl Newmark {
         let c4 = g / b - 1.0;
         let c5 = dt * (g / (2.0 * b) - 1.0);
         let Rayleigh { alpha, beta } = self.damping;
+        let (n, cols) = (self.n(), states.len());
+        self.rhs.resize(n * cols, 0.0);
         // F̂ = F + M (c0 u + c2 v + c3 a) + C (c1 u + c4 v + c5 a), with C = αM + βK:
         // F̂ = F + M [(c0 u + c2 v + c3 a) + α w] + K [β w],  w = c1 u + c4 v + c5 a.
-        self.rhs.copy_from_slice(f_next);
-        for i in 0..self.n() {
-            let w = c1 * s.u[i] + c4 * s.v[i] + c5 * s.a[i];
-            self.tmp_m[i] = c0 * s.u[i] + c2 * s.v[i] + c3 * s.a[i] + alpha * w;
-            self.tmp_k[i] = beta * w;
+        for (c, (s, f)) in states.iter().zip(forces).enumerate() {
+            let rhs = &mut self.rhs[c * n..(c + 1) * n];
+            rhs.copy_from_slice(f);
+            for i in 0..n {
+                let w = c1 * s.u[i] + c4 * s.v[i] + c5 * s.a[i];
+                self.tmp_m[i] = c0 * s.u[i] + c2 * s.v[i] + c3 * s.a[i] + alpha * w;
+                self.tmp_k[i] = beta * w;
+            }
+            self.m.mul_add_pair(&self.tmp_m, &self.k, &self.tmp_k, rhs);
         }
-        self.m
-            .mul_add_pair(&self.tmp_m, &self.k, &self.tmp_k, &mut self.rhs);
-        factor.solve_in_place(&mut self.rhs, &mut self.work);
-        for i in 0..self.n() {
-            let u_new = self.rhs[i];
-            let a_new = c0 * (u_new - s.u[i]) - c2 * s.v[i] - c3 * s.a[i]; // eq. 2.36
-            s.v[i] += dt * ((1.0 - g) * s.a[i] + g * a_new); // eq. 2.33
-            s.a[i] = a_new;
-            s.u[i] = u_new;
+        if cols == 1 {
+            factor.solve_in_place(&mut self.rhs, &mut self.work);
+        } else {
+            if self.work_many.as_ref().is_none_or(|(k, _)| *k != cols) {
+                self.work_many = Some((cols, factor.workspace_for(cols)));
+            }
+            let (_, work) = self.work_many.as_mut().expect("just made");
+            factor.solve_columns_in_place(&mut self.rhs, cols, work);
+        }
+        for (c, s) in states.iter_mut().enumerate() {
+            let u_next = &self.rhs[c * n..(c + 1) * n];
+            for (i, &u_new) in u_next.iter().enumerate() {
+                let a_new = c0 * (u_new - s.u[i]) - c2 * s.v[i] - c3 * s.a[i]; // eq. 2.36
+                s.v[i] += dt * ((1.0 - g) * s.a[i] + g * a_new); // eq. 2.33
+                s.a[i] = a_new;
+                s.u[i] = u_new;
+            }
         }
         Ok(())
     }

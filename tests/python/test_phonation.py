@@ -83,3 +83,14 @@ def test_a_numerical_blow_up_is_an_error_with_its_time_and_place(fmu_path):
     with pytest.raises(fmpy.fmi1.FMICallException):
         fmpy.simulate_fmu(fmu_path, stop_time=0.05, output_interval=1e-4, start_values={'p_sub': 1e4}, logger=logger)
     assert any('blew up at t =' in m and 'the state at t =' in m for _, _, m in messages), messages
+
+
+def test_an_asymmetric_pair_moves_asymmetrically(fmu_path):
+    # A stiffer right fold (each fold has its own matrices and factor).
+    r = fmpy.simulate_fmu(fmu_path, stop_time=0.05, output_interval=1e-4,
+                          start_values={'right.stiffness_factor': 1.5})
+    left, right = r['left.probe_uy'], r['right.probe_uy']
+    assert np.all(np.isfinite(left)) and np.all(np.isfinite(right))
+    assert np.max(np.abs(left - right)) > 0.05 * np.max(np.abs(left))
+    # The softer fold is pushed further open on average.
+    assert np.mean(left) > np.mean(right)
