@@ -92,7 +92,8 @@ pub fn bench(a: &BenchArgs) -> CliResult {
         "us_per_two_column_solve_both_folds": solve_two * 1e6,
         "us_per_fused_M_K_matvec_one_fold": matvec * 1e6,
         "us_per_flow_solve": flow * 1e6,
-        "share_of_step_in_solves": 2.0 * solve / per_step,
+        "symmetric_pair_one_two_column_solve": pair.shares_matrices(),
+        "share_of_step_in_solves": if pair.shares_matrices() { solve_two } else { 2.0 * solve } / per_step,
         "share_of_step_in_matvecs": 2.0 * matvec / per_step,
         "share_of_step_in_flow": flow / per_step,
     });

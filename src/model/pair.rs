@@ -156,6 +156,11 @@ impl VocalFoldPair {
         })
     }
 
+    /// Whether both folds share one set of matrices (a symmetric pair).
+    pub fn shares_matrices(&self) -> bool {
+        self.shared
+    }
+
     pub fn n_dofs(&self) -> usize {
         self.folds.iter().map(|f| f.n_dofs()).sum()
     }
