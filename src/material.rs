@@ -99,6 +99,19 @@ impl TransverselyIsotropic {
     }
 }
 
+/// A cover-like material (Alipour 2000 transverse modulus, E_z = 20 E_p) for element tests.
+#[cfg(test)]
+pub fn test_material() -> TransverselyIsotropic {
+    TransverselyIsotropic {
+        e_p: 2e3,
+        nu_p: 0.3,
+        e_z: 40e3,
+        nu_zp: 0.3,
+        g_z: 10e3,
+        rho: 1030.0,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

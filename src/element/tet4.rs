@@ -46,7 +46,6 @@ pub fn mass_shaped(p: &[[f64; 3]; 4]) -> Mat12 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::material::TransverselyIsotropic;
     use nalgebra::SVector;
 
     const TET: [[f64; 3]; 4] = [
@@ -58,15 +57,7 @@ mod tests {
 
     #[test]
     fn six_rigid_modes_and_six_deformation_modes() {
-        let d = TransverselyIsotropic {
-            e_p: 2e3,
-            nu_p: 0.3,
-            e_z: 40e3,
-            nu_zp: 0.3,
-            g_z: 10e3,
-            rho: 1030.0,
-        }
-        .stiffness_3d();
+        let d = crate::material::test_material().stiffness_3d();
         let k = stiffness(&TET, &d);
         let eig = k.symmetric_eigen().eigenvalues;
         let positive = eig.iter().filter(|&&e| e > 1e-9 * k.norm()).count();

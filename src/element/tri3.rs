@@ -141,14 +141,7 @@ mod tests {
     const TRI: [[f64; 2]; 3] = [[0.1, 0.2], [1.3, 0.4], [0.5, 1.1]];
 
     fn material() -> TransverselyIsotropic {
-        TransverselyIsotropic {
-            e_p: 2e3,
-            nu_p: 0.3,
-            e_z: 40e3,
-            nu_zp: 0.3,
-            g_z: 10e3,
-            rho: 1030.0,
-        }
+        crate::material::test_material()
     }
 
     fn d() -> Matrix3<f64> {
