@@ -157,7 +157,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         match opt_str(guid) {
             Some(g) if g == GUID => {}
-            other => return fail(format!("GUID {other:?} does not match this FMU's {GUID}")),
+            other => {
+                let got = other.map_or("NULL".to_string(), |g| format!("\"{g}\""));
+                return fail(format!(
+                    "expected GUID \"{GUID}\" (modelDescription.xml) but was {got}"
+                ));
+            }
         }
         let resources = match opt_str(resource_location) {
             None => None,

@@ -174,3 +174,23 @@ def test_resources_are_found_through_a_percent_encoded_uri(fmu_path, tmp_path):
     assert np.array_equal(r['Q'], ref['Q'])
     with pytest.raises(FMICallException):
         fmpy.simulate_fmu(str(d), stop_time=0.002, start_values={'profile_file': 'missing.json'})
+
+
+def test_a_wrong_guid_is_logged_with_both_guids(unpacked):
+    from ctypes import byref
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, \
+        fmi2CallbackFreeMemoryTYPE
+    from fmpy.fmi1 import calloc, free
+    from fmpy.logging import addLoggerProxy
+    d, md = unpacked
+    messages = []
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: messages.append(msg.decode()))
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(callbacks))
+    s = FMU2Slave(guid='{00000000-0000-0000-0000-000000000000}', unzipDirectory=d,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName='bad')
+    with pytest.raises(Exception, match='[Ii]nstantiat'):
+        s.instantiate(callbacks=callbacks)
+    assert any(md.guid in m and '00000000-0000' in m for m in messages), messages
