@@ -106,7 +106,7 @@ fn real_range(r: u32) -> Option<(f64, f64)> {
 }
 
 fn name_of(r: u32) -> &'static str {
-    VARIABLES.iter().find(|v| v.vr == r).map_or("?", |v| v.name)
+    crate::model_description::find(r, VarType::Real).map_or("?", |v| v.name)
 }
 
 impl Default for Parameters {

@@ -5,7 +5,7 @@
 
 use super::pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};
 use super::params::{Parameters, LEFT, RIGHT};
-use crate::model_description::vr;
+use crate::model_description::{find, vr, VarType};
 use std::path::PathBuf;
 
 /// Largest |pressure| accepted as an input [Pa] (lung pressures stay below ~10 kPa).
@@ -56,9 +56,7 @@ impl Simulation {
     /// Back to the state after construction.
     pub fn reset(&mut self) {
         let start = |r| {
-            crate::model_description::VARIABLES
-                .iter()
-                .find(|v| v.vr == r)
+            find(r, VarType::Real)
                 .and_then(|v| v.start)
                 .map_or(0.0, |s| s.parse().unwrap_or(0.0))
         };
@@ -169,12 +167,7 @@ impl Simulation {
                 Ok(())
             }
             _ if self.params.get_real(r).is_some() => {
-                self.check_configurable(
-                    crate::model_description::VARIABLES
-                        .iter()
-                        .find(|v| v.vr == r)
-                        .map_or("?", |v| v.name),
-                )?;
+                self.check_configurable(find(r, VarType::Real).map_or("?", |v| v.name))?;
                 self.params.set_real(r, value).map_err(|e| e.0)?;
                 self.run = None;
                 Ok(())
