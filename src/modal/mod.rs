@@ -11,7 +11,7 @@ use crate::element::tri3::ZModes;
 use crate::geometry::LayerProfile;
 use crate::material::TransverselyIsotropic;
 use crate::mesh::{extrude, mesh_section, TetMesh, TriMesh};
-use crate::solver::{lowest_modes_ordered, nested_dissection, Modes};
+use crate::solver::{lowest_modes_ordered, nested_dissection, Modes, DENSE_LIMIT};
 use std::time::Instant;
 
 /// How a 2D section stands in for the fold's anterior–posterior extent.
@@ -117,10 +117,10 @@ pub fn fold_modes(
     };
     let assembly_seconds = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    // 3D: nested dissection from the geometry, if it fills less than AMD.
+    // 3D on the sparse path: nested dissection from the geometry, if it fills less than AMD.
     let ordering = match &mesh {
-        FoldMesh::Three(t) => Some(nested_dissection(&t.nodes, &dofs, &k)),
-        FoldMesh::Two(_) => None,
+        FoldMesh::Three(t) if k.n() > DENSE_LIMIT => Some(nested_dissection(&t.nodes, &dofs, &k)),
+        _ => None,
     };
     let modes =
         lowest_modes_ordered(&k, &m, count, ordering.as_deref()).map_err(|e| e.to_string())?;
