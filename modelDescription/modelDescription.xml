@@ -3,7 +3,7 @@
 <fmiModelDescription fmiVersion="2.0" modelName="VocalFold" guid="{6f1c2a9e-3b7d-4e85-9a41-0c5d2e7b8f13}"
   description="Finite-element model of a pair of human vocal folds (three-layer, transversely isotropic, plane strain) driven by quasi-steady Bernoulli airflow, after Greiss 2015."
   generationTool="VocalFold" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="VocalFold" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="VocalFold" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>

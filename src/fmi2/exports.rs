@@ -245,7 +245,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 },
             };
             let sim = (model.make)(resources);
-            Box::into_raw(Box::new(Instance::new(name, logger, sim))) as fmi2Component
+            Box::into_raw(Box::new(Instance::new(name, model.guid, logger, sim))) as fmi2Component
         });
         result.unwrap_or(std::ptr::null_mut())
     }
@@ -445,19 +445,36 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
+/// The live state `state` of `inst`, or an error naming the function's argument.
+unsafe fn owned_state<'a>(inst: &Instance, state: fmi2FMUstate) -> Result<&'a SavedState, String> {
+    let saved = state as *const SavedState;
+    if saved.is_null() || !inst.owns(saved) {
+        return Err("the FMUstate is NULL, freed, or not made by this instance".into());
+    }
+    // SAFETY: `saved` is a live SavedState this instance made (checked above).
+    Ok(unsafe { &*saved })
+}
+
+/// Puts a new state of `inst` into the master's slot `out`. A state this
+/// instance made earlier in that slot is overwritten (freed), as the standard allows.
+unsafe fn hand_out(inst: &mut Instance, out: &mut fmi2FMUstate, saved: Box<SavedState>) {
+    let existing = *out as *mut SavedState;
+    if !existing.is_null() && inst.owns(existing) {
+        inst.forget(existing);
+        // SAFETY: `existing` is a live state this instance made with Box::into_raw.
+        drop(unsafe { Box::from_raw(existing) });
+    }
+    *out = Box::into_raw(saved) as fmi2FMUstate;
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice`/`opt_str` reject NULL arrays and strings, and the instance pointer is one fmi2Instantiate made.
     unsafe {
         guard(c, Call::FmuState, "fmi2GetFMUstate", |inst| {
             let out = state.as_mut().ok_or("FMUstate pointer is NULL")?;
-            // Reuse a state this instance made earlier by overwriting it, as the standard allows.
-            let existing = *out as *mut SavedState;
-            if !existing.is_null() && inst.owns(existing) {
-                inst.forget(existing);
-                drop(Box::from_raw(existing));
-            }
-            *out = Box::into_raw(inst.get_fmu_state()) as fmi2FMUstate;
+            let saved = inst.get_fmu_state();
+            hand_out(inst, out, saved);
             Ok(Status::Ok)
         })
     }
@@ -468,11 +485,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
     // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice`/`opt_str` reject NULL arrays and strings, and the instance pointer is one fmi2Instantiate made.
     unsafe {
         guard(c, Call::FmuState, "fmi2SetFMUstate", |inst| {
-            let saved = state as *const SavedState;
-            if saved.is_null() || !inst.owns(saved) {
-                return Err("the FMUstate is NULL, freed, or not made by this instance".into());
-            }
-            inst.set_fmu_state(&*saved)
+            let saved = owned_state(inst, state)?;
+            inst.set_fmu_state(saved)
         })
     }
 }
@@ -508,13 +522,15 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _size: *mut size_t,
+    state: fmi2FMUstate,
+    size: *mut size_t,
 ) -> fmi2Status {
-    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice`/`opt_str` reject NULL arrays and strings, and the instance pointer is one fmi2Instantiate made.
+    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `owned_state` accepts only live states of this instance, and `size` is checked for NULL.
     unsafe {
-        guard(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
-            unsupported("serializing the FMU state")
+        guard(c, Call::FmuState, "fmi2SerializedFMUstateSize", |inst| {
+            let out = size.as_mut().ok_or("size pointer is NULL")?;
+            *out = inst.serialize_state(owned_state(inst, state)?)?.len();
+            Ok(Status::Ok)
         })
     }
 }
@@ -522,14 +538,26 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _bytes: *mut fmi2Byte,
-    _size: size_t,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: size_t,
 ) -> fmi2Status {
-    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice`/`opt_str` reject NULL arrays and strings, and the instance pointer is one fmi2Instantiate made.
+    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `owned_state` accepts only live states of this instance, and `slice_mut` rejects a NULL buffer.
     unsafe {
-        guard(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
-            unsupported("serializing the FMU state")
+        guard(c, Call::FmuState, "fmi2SerializeFMUstate", |inst| {
+            let data = inst.serialize_state(owned_state(inst, state)?)?;
+            if size < data.len() {
+                return Err(format!(
+                    "the buffer has {size} bytes; the state needs {} (fmi2SerializedFMUstateSize)",
+                    data.len()
+                )
+                .into());
+            }
+            let out = slice_mut(bytes, data.len(), "serializedState")?;
+            for (o, b) in out.iter_mut().zip(&data) {
+                *o = *b as fmi2Byte;
+            }
+            Ok(Status::Ok)
         })
     }
 }
@@ -537,14 +565,19 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _bytes: *const fmi2Byte,
-    _size: size_t,
-    _state: *mut fmi2FMUstate,
+    bytes: *const fmi2Byte,
+    size: size_t,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice`/`opt_str` reject NULL arrays and strings, and the instance pointer is one fmi2Instantiate made.
+    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice` rejects a NULL buffer, `state` is checked for NULL, and an existing state is freed only if this instance owns it.
     unsafe {
-        guard(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
-            unsupported("serializing the FMU state")
+        guard(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
+            let out = state.as_mut().ok_or("FMUstate pointer is NULL")?;
+            let data = slice(bytes, size, "serializedState")?;
+            let data: Vec<u8> = data.iter().map(|&b| b as u8).collect();
+            let saved = inst.deserialize_state(&data)?;
+            hand_out(inst, out, saved);
+            Ok(Status::Ok)
         })
     }
 }

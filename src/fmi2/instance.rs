@@ -4,6 +4,7 @@
 
 use super::logger::Logger;
 use super::model::{FmuModel, StepError};
+use super::serialized_state::{self, Envelope};
 use super::state_machine::{Call, State};
 use super::types::Status;
 use std::any::Any;
@@ -42,6 +43,8 @@ pub struct SavedState {
 
 pub struct Instance {
     pub name: String,
+    /// The GUID of the FMU this instance is (serialized states carry it).
+    guid: &'static str,
     pub logger: Logger,
     pub state: State,
     sim: Box<dyn FmuModel>,
@@ -60,9 +63,10 @@ fn time_eps(t: f64) -> f64 {
 }
 
 impl Instance {
-    pub fn new(name: &str, logger: Logger, sim: Box<dyn FmuModel>) -> Self {
+    pub fn new(name: &str, guid: &'static str, logger: Logger, sim: Box<dyn FmuModel>) -> Self {
         Self {
             name: name.to_string(),
+            guid,
             logger,
             state: State::Instantiated,
             sim,
@@ -252,6 +256,30 @@ impl Instance {
         self.terminate_requested = false;
         self.stop_time = saved.stop_time;
         Ok(Status::Ok)
+    }
+
+    /// The bytes of a state this instance made (fmi2SerializeFMUstate).
+    pub fn serialize_state(&self, saved: &SavedState) -> Result<Vec<u8>, String> {
+        let model = self.sim.snapshot_bytes(saved.snapshot.as_ref())?;
+        Ok(serialized_state::write(&Envelope {
+            guid: self.guid,
+            state: saved.state,
+            stop_time: saved.stop_time,
+            model: &model,
+        }))
+    }
+
+    /// A new state of this instance from bytes (fmi2DeSerializeFMUstate). Whether
+    /// its integrator history fits the model is checked when it is set.
+    pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Box<SavedState>, String> {
+        let e = serialized_state::read(bytes, self.guid)?;
+        let saved = Box::new(SavedState {
+            snapshot: self.sim.snapshot_from_bytes(e.model)?,
+            state: e.state,
+            stop_time: e.stop_time,
+        });
+        self.saved.insert(&*saved as *const SavedState as usize);
+        Ok(saved)
     }
 
     pub fn forget(&mut self, ptr: *const SavedState) {

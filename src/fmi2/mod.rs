@@ -6,6 +6,7 @@ pub mod exports;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod serialized_state;
 pub mod state_machine;
 pub mod types;
 pub mod uri;

@@ -53,6 +53,14 @@ pub trait FmuModel {
     /// Everything needed to put the model back where it is (FMU state).
     fn snapshot(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Result<(), String>;
+    /// A snapshot as bytes (fmi2SerializeFMUstate), for models that can.
+    fn snapshot_bytes(&self, _snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
+        Err("serializing the FMU state is not supported by this FMU (canSerializeFMUstate)".into())
+    }
+    /// A snapshot from what `snapshot_bytes` wrote; restored with `restore`.
+    fn snapshot_from_bytes(&self, _bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+        Err("serializing the FMU state is not supported by this FMU (canSerializeFMUstate)".into())
+    }
 }
 
 /// A model this library can instantiate.
@@ -141,5 +149,14 @@ impl FmuModel for crate::model::Simulation {
             .downcast_ref::<crate::model::Snapshot>()
             .ok_or("the FMU state is not one of this model's")?;
         crate::model::Simulation::restore(self, s).map_err(|e| e.to_string())
+    }
+    fn snapshot_bytes(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
+        let s = snapshot
+            .downcast_ref::<crate::model::Snapshot>()
+            .ok_or("the FMU state is not one of this model's")?;
+        Ok(s.to_bytes())
+    }
+    fn snapshot_from_bytes(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+        Ok(Box::new(crate::model::Snapshot::from_bytes(bytes)?))
     }
 }

@@ -6,6 +6,7 @@ pub mod onset;
 pub mod pair;
 pub mod params;
 pub mod simulation;
+pub mod snapshot_bytes;
 pub mod tension;
 
 pub use pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};

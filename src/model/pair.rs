@@ -17,6 +17,7 @@ use crate::glottis::{
 use crate::input_file::resolve;
 use crate::solver::{CholeskyError, NewmarkError, NewmarkState, Rayleigh};
 use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
 use std::sync::Arc;
@@ -28,7 +29,7 @@ pub const CLOSED_GAP: f64 = 0.0;
 /// Smallest communication step accepted [s].
 pub const MIN_STEP: f64 = 1e-12;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     /// Subglottal pressure [Pa].
     pub p_sub: f64,
@@ -51,7 +52,7 @@ impl Inputs {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
     /// Flow rate [m³/s].
     pub q: f64,
@@ -76,7 +77,7 @@ pub struct Outputs {
 }
 
 /// Everything that evolves in time: the whole integrator history.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PairState {
     /// Model time [s].
     pub time: f64,
@@ -534,6 +535,34 @@ impl VocalFoldPair {
             self.folds[RIGHT]
                 .integrator
                 .finish_many(&mut [right], dt_used);
+        }
+        Ok(())
+    }
+
+    /// Whether `s` is a state of this pair: the integrator history of each fold
+    /// has its DOF count and every value is finite (a state read from bytes).
+    pub fn check_state(&self, s: &PairState) -> Result<(), ModelError> {
+        if !s.time.is_finite() {
+            return Err(ModelError::Parameter(format!(
+                "the state's time {} s is not finite",
+                s.time
+            )));
+        }
+        for (side, name) in [(LEFT, "left"), (RIGHT, "right")] {
+            let (st, n) = (&s.folds[side], self.folds[side].n_dofs());
+            for (what, v) in [("u", &st.u), ("v", &st.v), ("a", &st.a)] {
+                if v.len() != n {
+                    return Err(ModelError::Parameter(format!(
+                        "the state's {name} {what} has {} values; this model's {name} fold has {n} DOFs",
+                        v.len()
+                    )));
+                }
+                if !v.iter().all(|x| x.is_finite()) {
+                    return Err(ModelError::Parameter(format!(
+                        "the state's {name} {what} is not finite"
+                    )));
+                }
+            }
         }
         Ok(())
     }

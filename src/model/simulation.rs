@@ -20,10 +20,11 @@ struct Run {
 /// Everything needed to put a simulation back where it was (FMU state).
 #[derive(Clone)]
 pub struct Snapshot {
-    params: Parameters,
-    inputs: Inputs,
-    initialized: bool,
-    state: Option<(PairState, Outputs)>,
+    pub(super) params: Parameters,
+    pub(super) inputs: Inputs,
+    pub(super) start_time: f64,
+    pub(super) initialized: bool,
+    pub(super) state: Option<(PairState, Outputs)>,
 }
 
 pub struct Simulation {
@@ -96,16 +97,31 @@ impl Simulation {
         self.run.as_ref().map(|r| &r.state)
     }
 
+    /// The pair at rest at `start_time` under `inputs`, and its outputs.
+    fn new_run(
+        params: &Parameters,
+        inputs: &Inputs,
+        start_time: f64,
+        resource_dir: Option<&std::path::Path>,
+    ) -> Result<Run, ModelError> {
+        let mut pair = VocalFoldPair::new(params, resource_dir)?;
+        let state = pair.initial_state(inputs, start_time)?;
+        let outputs = pair.outputs(&state, inputs);
+        Ok(Run {
+            pair,
+            state,
+            outputs,
+        })
+    }
+
     fn build(&mut self) -> Result<&mut Run, ModelError> {
         if self.run.is_none() {
-            let mut pair = VocalFoldPair::new(&self.params, self.resource_dir.as_deref())?;
-            let state = pair.initial_state(&self.inputs, self.start_time)?;
-            let outputs = pair.outputs(&state, &self.inputs);
-            self.run = Some(Run {
-                pair,
-                state,
-                outputs,
-            });
+            self.run = Some(Self::new_run(
+                &self.params,
+                &self.inputs,
+                self.start_time,
+                self.resource_dir.as_deref(),
+            )?);
         }
         Ok(self.run.as_mut().expect("just built"))
     }
@@ -276,28 +292,47 @@ impl Simulation {
         Snapshot {
             params: self.params.clone(),
             inputs: self.inputs,
+            start_time: self.start_time,
             initialized: self.initialized,
             state: self.run.as_ref().map(|r| (r.state.clone(), r.outputs)),
         }
     }
 
-    /// Restores a snapshot of this simulation (rebuilding the folds if its
-    /// parameters differ from the current ones).
+    /// Restores a snapshot of this simulation, rebuilding the folds if its
+    /// parameters differ from the current ones. All or nothing: if the snapshot's
+    /// model cannot be built or its state is not one of that model's (a state
+    /// read from bytes), the simulation is left as it was.
     pub fn restore(&mut self, snap: &Snapshot) -> Result<(), ModelError> {
-        if snap.params != self.params {
-            self.run = None;
-            self.params = snap.params.clone();
-        }
-        self.inputs = snap.inputs;
-        self.initialized = snap.initialized;
-        match &snap.state {
-            None => self.run = None,
+        let same_model = snap.params == self.params;
+        let run = match &snap.state {
+            None => None,
             Some((state, outputs)) => {
-                let run = self.build()?;
+                let kept = if same_model { self.run.take() } else { None };
+                let mut run = match kept {
+                    Some(run) => run,
+                    None => Self::new_run(
+                        &snap.params,
+                        &snap.inputs,
+                        snap.start_time,
+                        self.resource_dir.as_deref(),
+                    )?,
+                };
+                if let Err(e) = run.pair.check_state(state) {
+                    if same_model {
+                        self.run = Some(run);
+                    }
+                    return Err(e);
+                }
                 run.state = state.clone();
                 run.outputs = *outputs;
+                Some(run)
             }
-        }
+        };
+        self.params = snap.params.clone();
+        self.inputs = snap.inputs;
+        self.start_time = snap.start_time;
+        self.initialized = snap.initialized;
+        self.run = run;
         Ok(())
     }
 }

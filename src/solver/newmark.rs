@@ -42,7 +42,7 @@ impl Rayleigh {
 
 /// Displacement, velocity and acceleration of the free DOFs: the whole
 /// integrator history (Newmark is a one-step method).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NewmarkState {
     pub u: Vec<f64>,
     pub v: Vec<f64>,

@@ -1,0 +1,107 @@
+"""FMU state serialization (fmi2SerializeFMUstate / fmi2DeSerializeFMUstate): a state
+saved as bytes and restored into a fresh instance, even one with other parameters,
+continues bit for bit; damaged, truncated or foreign bytes are refused with fmi2Error
+and change nothing."""
+import ctypes
+
+import numpy as np
+import pytest
+from fmpy.fmi2 import fmi2FMUstate
+
+import fmu_slaves
+
+OUTS = ('Q', 'A_min', 'gap_min', 'left.probe_ux', 'right.probe_uy', 'contact_force')
+
+
+@pytest.fixture(scope='module')
+def unpacked(fmu_path, tmp_path_factory):
+    return fmu_slaves.unpack('VocalFold', tmp_path_factory.mktemp('fmu'))
+
+
+def run(s, vr, t, steps, h=1e-3):
+    """Steps from t and returns the outputs after each step."""
+    rows = []
+    for k in range(steps):
+        s.doStep(t + k * h, h)
+        rows.append(s.getReal([vr[n] for n in OUTS]))
+    return rows
+
+
+def test_a_serialized_state_continues_bit_identically_in_a_fresh_instance(unpacked):
+    # An asymmetric pair at phonation pressure, so the state is not a rest state.
+    start = {'p_sub': 800.0, 'right.stiffness_factor': 1.2}
+    a, vr = fmu_slaves.started(unpacked, reals=start)
+    run(a, vr, 0.0, 30)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    reference = run(a, vr, 0.03, 20)
+    assert max(abs(r[0]) for r in reference) > 1e-5, 'the folds should be moving'
+    # A fresh instance with default parameters takes the saved parameters too.
+    b, _ = fmu_slaves.started(unpacked)
+    state = b.deSerializeFMUstate(blob)
+    b.setFMUstate(state)
+    assert b.getReal([vr['right.stiffness_factor'], vr['p_sub']]) == [1.2, 800.0]
+    assert run(b, vr, 0.03, 20) == reference
+    b.freeFMUstate(state)
+    a.freeInstance()
+    b.freeInstance()
+
+
+def test_serialized_bytes_are_a_function_of_the_state(unpacked):
+    a, vr = fmu_slaves.started(unpacked, reals={'p_sub': 600.0})
+    run(a, vr, 0.0, 5)
+    one = a.serializeFMUstate(a.getFMUstate())
+    two = a.serializeFMUstate(a.getFMUstate())
+    assert one == two
+    run(a, vr, 0.005, 1)
+    assert a.serializeFMUstate(a.getFMUstate()) != one
+    a.freeInstance()
+
+
+def deserialize_status(s, data):
+    buf = ctypes.create_string_buffer(data, size=len(data))
+    state = fmi2FMUstate()
+    return s.dll.fmi2DeSerializeFMUstate(s.component, buf, ctypes.c_size_t(len(data)), ctypes.byref(state))
+
+
+def test_damaged_truncated_and_foreign_bytes_are_refused_and_change_nothing(unpacked, tmp_path):
+    a, vr = fmu_slaves.started(unpacked, reals={'p_sub': 800.0})
+    run(a, vr, 0.0, 10)
+    blob = bytearray(a.serializeFMUstate(a.getFMUstate()))
+    rng = np.random.default_rng(2026)
+    b, _ = fmu_slaves.started(unpacked, reals={'p_sub': 300.0})
+    run(b, vr, 0.0, 3)
+    before = b.getReal([vr[n] for n in OUTS])
+    cases = [bytes(blob[:n]) for n in (0, 4, 8, 20, len(blob) // 2, len(blob) - 1)]
+    for i in rng.integers(0, len(blob), 40):
+        c = bytearray(blob)
+        c[i] ^= 1 << int(rng.integers(0, 8))
+        cases.append(bytes(c))
+    cases.append(b'not an FMU state at all' * 10)
+    for data in cases:
+        assert deserialize_status(b, data) == 3  # fmi2Error
+        # The instance goes to the Error state; a fresh one proves nothing leaked into it.
+        b.freeInstance()
+        b, _ = fmu_slaves.started(unpacked, reals={'p_sub': 300.0})
+        run(b, vr, 0.0, 3)
+        assert b.getReal([vr[n] for n in OUTS]) == before
+    b.freeInstance()
+    # A state of another FMU of this library (the tract) is refused by GUID.
+    tract = fmu_slaves.unpack('VocalTract', tmp_path / 'tract')
+    t, _ = fmu_slaves.started(tract)
+    with pytest.raises(Exception):
+        t.deSerializeFMUstate(bytes(blob))
+    a.freeInstance()
+
+
+def test_a_small_buffer_and_a_foreign_state_pointer_are_errors(unpacked):
+    a, _ = fmu_slaves.started(unpacked)
+    saved = a.getFMUstate()
+    size = ctypes.c_size_t()
+    assert a.dll.fmi2SerializedFMUstateSize(a.component, saved, ctypes.byref(size)) == 0
+    small = ctypes.create_string_buffer(size.value - 1)
+    assert a.dll.fmi2SerializeFMUstate(a.component, saved, small, ctypes.c_size_t(size.value - 1)) == 3
+    b, _ = fmu_slaves.started(unpacked)
+    assert b.dll.fmi2SerializedFMUstateSize(b.component, saved, ctypes.byref(size)) == 3
+    assert b.dll.fmi2SerializedFMUstateSize(b.component, saved, None) == 3
+    a.freeInstance()
+    b.freeInstance()
