@@ -126,18 +126,19 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
         ap: ApModel::Clamped,
         damping: Rayleigh::NONE,
         dynamic_tension: false,
+        reduced_modes: None,
     })
     .unwrap();
-    let n = fold.n_dofs();
+    // The medial nodes' (x, y) forces, node-major.
+    let n = 2 * fold.medial_rest().len();
     let mut surface = Vec::new();
     fold.medial_at(&vec![0.0; n], 1.0, 0.0, &mut surface);
     let (pressure, weight) = (640.0, 3.5e-3);
     let mut f = vec![0.0; n];
     fold.add_pressure_forces(&surface, |_| pressure, weight, &mut f);
-    let eqs = fold.medial_equations();
-    let (fx, fy): (f64, f64) = eqs
+    let (fx, fy): (f64, f64) = f
         .chunks(2)
-        .fold((0.0, 0.0), |(a, b), e| (a + f[e[0]], b + f[e[1]]));
+        .fold((0.0, 0.0), |(a, b), e| (a + e[0], b + e[1]));
     let (first, last) = (surface[0], surface[surface.len() - 1]);
     // ∫ p n ds over the open polyline with n the inward normal (−dy, dx)/ds:
     // F = p w (−(y_end − y_start), x_end − x_start).
@@ -159,8 +160,8 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
     let seg = [[0.0, 1e-4], [2e-4, 1e-4]];
     let mut f = vec![0.0; n];
     fold.add_pressure_forces(&seg, |_| pressure, weight, &mut f);
-    let fy: f64 = eqs[..4].chunks(2).map(|e| f[e[1]]).sum();
-    let fx: f64 = eqs[..4].chunks(2).map(|e| f[e[0]]).sum();
+    let fy: f64 = f[..4].chunks(2).map(|e| e[1]).sum();
+    let fx: f64 = f[..4].chunks(2).map(|e| e[0]).sum();
     assert!((fy - pressure * 2e-4 * weight).abs() < 1e-15 && fx == 0.0);
 }
 

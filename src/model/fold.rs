@@ -1,10 +1,14 @@
 //! One vocal fold as a 2.5D section: its coronal mesh, the generalized DOFs of
 //! its anterior–posterior model (string: U, V; clamped Ritz: U, V, W, all at
 //! mid-length), the global matrices with the posture's fibre prestress, the
-//! Newmark integrator, and what the glottis needs from it (the medial surface
-//! at a slice) and gives it (forces). Contact reaches the fold only through its
+//! fold's dynamics (full-order Newmark on every DOF, or a reduced basis), and
+//! what the glottis needs from it (the medial surface at a slice) and gives it
+//! (forces on the medial nodes). Whatever the dynamics, a state is a vector of
+//! the fold's coordinates that only this type reads: the pair sees medial
+//! displacements and forces, and contact reaches the fold only through its
 //! medial flexibility (`response`), never through the integrator's state.
 
+use super::reduction::ReducedBasis;
 use super::tension::{FibreSection, FibreTension};
 use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices};
 use crate::element::tri3::ZModes;
@@ -12,7 +16,7 @@ use crate::geometry::LayerProfile;
 use crate::material::{FibreStress, TransverselyIsotropic};
 use crate::mesh::{mesh_section, TriMesh};
 use crate::modal::ApModel;
-use crate::solver::{Newmark, NewmarkError, Rayleigh};
+use crate::solver::{dense, ModalNewmark, Newmark, NewmarkError, NewmarkState, Rayleigh};
 use nalgebra::DMatrix;
 use std::sync::Arc;
 
@@ -38,10 +42,27 @@ pub struct FoldSpec<'a> {
     pub damping: Rayleigh,
     /// Fibre stress grows with deformation.
     pub dynamic_tension: bool,
+    /// Reduced dynamics with this many lowest modes (plus the medial static
+    /// responses); None for the full-order fold.
+    pub reduced_modes: Option<usize>,
+}
+
+/// How a fold moves.
+#[derive(Clone)]
+pub enum FoldDynamics {
+    /// Newmark on every free DOF; a state is the DOF vector.
+    Full(Newmark),
+    /// Newmark on each coordinate of a diagonalised reduced basis; a state is
+    /// the coordinate vector q (u = Ψ q).
+    Reduced {
+        integrator: ModalNewmark,
+        basis: Arc<ReducedBasis>,
+    },
 }
 
 /// How u_{n+1} answers unit contact forces, for one Δt: B = K̂⁻¹Cᵀ (n × m,
-/// column-major) and the medial flexibility G = C B (m × m) [m/N].
+/// column-major, in the fold's coordinates) and the medial flexibility
+/// G = C B (m × m) [m/N].
 #[derive(Debug, Clone)]
 pub struct Response {
     pub dt: f64,
@@ -68,7 +89,7 @@ impl Response {
 pub struct Fold {
     pub mesh: TriMesh,
     pub dofs: DofMap,
-    pub integrator: Newmark,
+    pub dynamics: FoldDynamics,
     /// Reference (x, y) of the medial nodes, inferior → superior.
     medial_ref: Vec<[f64; 2]>,
     /// (U, V) equations of the medial nodes.
@@ -79,6 +100,8 @@ pub struct Fold {
     probe: usize,
     tension: Option<FibreTension>,
     response: Option<Arc<Response>>,
+    /// Work vectors of the reduced fold's tension (u = Ψ q and its forces).
+    scratch: [Vec<f64>; 2],
 }
 
 impl Fold {
@@ -110,7 +133,7 @@ impl Fold {
         };
         let prestress = [0, 1, 2].map(|i| spec.fibre[i].stress(spec.elongation));
         let k = matrices.stiffness_with_prestress(&prestress);
-        let integrator = Newmark::new(Arc::new(k), Arc::new(matrices.m), spec.damping)
+        let mut integrator = Newmark::new(Arc::new(k), Arc::new(matrices.m), spec.damping)
             .map_err(|e| e.to_string())?;
         let free = |n: usize, c: usize| {
             dofs.eq(n, c)
@@ -161,6 +184,18 @@ impl Fold {
                 },
             )
         });
+        let dynamics = match spec.reduced_modes {
+            None => FoldDynamics::Full(integrator),
+            Some(n_modes) => {
+                let loaded: Vec<usize> = medial_eqs.iter().flat_map(|e| [e[0], e[1]]).collect();
+                let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes)?;
+                FoldDynamics::Reduced {
+                    integrator: ModalNewmark::new(Arc::new(basis.lambda.clone()), spec.damping),
+                    basis: Arc::new(basis),
+                }
+            }
+        };
+        let n = dofs.n_free();
         Ok(Self {
             contact_eqs: medial_eqs.iter().map(|e| e[1]).collect(),
             medial_ref,
@@ -168,14 +203,166 @@ impl Fold {
             probe,
             tension,
             response: None,
+            scratch: [vec![0.0; n], vec![0.0; n]],
             mesh,
             dofs,
-            integrator,
+            dynamics,
         })
     }
 
+    /// Free FE DOFs of the section.
     pub fn n_dofs(&self) -> usize {
         self.dofs.n_free()
+    }
+
+    /// Length of a state vector: the FE DOFs, or the reduced coordinates.
+    pub fn n_coordinates(&self) -> usize {
+        match &self.dynamics {
+            FoldDynamics::Full(_) => self.n_dofs(),
+            FoldDynamics::Reduced { basis, .. } => basis.size(),
+        }
+    }
+
+    /// The full-order integrator, for what needs K and M themselves (onset
+    /// analysis, benchmarks); None for a reduced fold.
+    pub fn full_integrator(&mut self) -> Option<&mut Newmark> {
+        match &mut self.dynamics {
+            FoldDynamics::Full(nm) => Some(nm),
+            FoldDynamics::Reduced { .. } => None,
+        }
+    }
+
+    /// As `full_integrator`, read-only.
+    pub fn full_newmark(&self) -> Option<&Newmark> {
+        match &self.dynamics {
+            FoldDynamics::Full(nm) => Some(nm),
+            FoldDynamics::Reduced { .. } => None,
+        }
+    }
+
+    /// The reduced basis, if the fold is reduced.
+    pub fn reduced_basis(&self) -> Option<&ReducedBasis> {
+        match &self.dynamics {
+            FoldDynamics::Full(_) => None,
+            FoldDynamics::Reduced { basis, .. } => Some(basis),
+        }
+    }
+
+    /// u_{n+1} of each state under its generalized load (`generalized_forces`),
+    /// left in `predicted(col)` for contact to correct; returns the Δt used.
+    pub fn predict_many(
+        &mut self,
+        states: &[&NewmarkState],
+        forces: &[&[f64]],
+        dt: f64,
+    ) -> Result<f64, NewmarkError> {
+        match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.predict_many(states, forces, dt),
+            FoldDynamics::Reduced { integrator, .. } => integrator.predict_many(states, forces, dt),
+        }
+    }
+
+    pub fn predicted(&self, col: usize) -> &[f64] {
+        match &self.dynamics {
+            FoldDynamics::Full(nm) => nm.predicted(col),
+            FoldDynamics::Reduced { integrator, .. } => integrator.predicted(col),
+        }
+    }
+
+    pub fn predicted_mut(&mut self, col: usize) -> &mut [f64] {
+        match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.predicted_mut(col),
+            FoldDynamics::Reduced { integrator, .. } => integrator.predicted_mut(col),
+        }
+    }
+
+    /// Velocities and accelerations from the corrected u_{n+1}.
+    pub fn finish_many(&mut self, states: &mut [&mut NewmarkState], dt: f64) {
+        match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.finish_many(states, dt),
+            FoldDynamics::Reduced { integrator, .. } => integrator.finish_many(states, dt),
+        }
+    }
+
+    /// At coordinates `u` with zero velocity under the generalized load `f`.
+    pub fn initial_state_at(
+        &mut self,
+        u: Vec<f64>,
+        f: &[f64],
+    ) -> Result<NewmarkState, NewmarkError> {
+        match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.initial_state_at(u, f),
+            FoldDynamics::Reduced { integrator, .. } => Ok(integrator.initial_state_at(u, f)),
+        }
+    }
+
+    /// The (U, V) displacement of every medial node, node-major (2m values) [m].
+    pub fn medial_displacements(&self, u: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        match &self.dynamics {
+            FoldDynamics::Full(_) => {
+                out.extend(self.medial_eqs.iter().flat_map(|e| [u[e[0]], u[e[1]]]))
+            }
+            FoldDynamics::Reduced { basis, .. } => {
+                out.resize(basis.medial.nrows(), 0.0);
+                dense::mul(basis.medial.as_slice(), basis.medial.nrows(), u, out);
+            }
+        }
+    }
+
+    /// The displacement of every free DOF for the state `u` (u itself, or Ψ q).
+    pub fn dof_displacements(&self, u: &[f64]) -> Vec<f64> {
+        match &self.dynamics {
+            FoldDynamics::Full(_) => u.to_vec(),
+            FoldDynamics::Reduced { basis, .. } => (&basis.psi
+                * nalgebra::DVector::from_column_slice(u))
+            .as_slice()
+            .to_vec(),
+        }
+    }
+
+    /// The generalized load of medial nodal forces `medial` (node-major (x, y),
+    /// from `add_pressure_forces`) and of the fibre-stress growth at `u`, into `out`.
+    pub fn generalized_forces(&mut self, u: &[f64], medial: &[f64], out: &mut [f64]) {
+        match &self.dynamics {
+            FoldDynamics::Full(_) => {
+                out.fill(0.0);
+                for (e, f) in self.medial_eqs.iter().zip(medial.chunks_exact(2)) {
+                    out[e[0]] = f[0];
+                    out[e[1]] = f[1];
+                }
+                if let Some(t) = &self.tension {
+                    t.add_forces(u, out);
+                }
+            }
+            FoldDynamics::Reduced { basis, .. } => {
+                // Ψ_mᵀ f_m, then Ψᵀ of the tension forces at u = Ψ q.
+                out.fill(0.0);
+                dense::mul_transpose_add(basis.medial.as_slice(), medial, out);
+                if let Some(t) = &self.tension {
+                    let [full_u, full_f] = &mut self.scratch;
+                    dense::mul(basis.psi.as_slice(), full_u.len(), u, full_u);
+                    full_f.fill(0.0);
+                    t.add_forces(full_u, full_f);
+                    dense::mul_transpose_add(basis.psi.as_slice(), full_f, out);
+                }
+            }
+        }
+    }
+
+    /// The largest |displacement| of a DOF the state moves, and where, for the
+    /// blow-up check: every DOF of a full fold, the medial nodes of a reduced one.
+    pub fn max_displacement(&self, u: &[f64]) -> (f64, String) {
+        let (eq, umax) = match &self.dynamics {
+            FoldDynamics::Full(_) => largest(u.iter().cloned()),
+            FoldDynamics::Reduced { .. } => {
+                let mut d = Vec::new();
+                self.medial_displacements(u, &mut d);
+                let (k, v) = largest(d.into_iter());
+                (self.medial_eqs[k / 2][k % 2], v)
+            }
+        };
+        (umax, self.describe_equation(eq))
     }
 
     /// Reference positions of the medial nodes, inferior → superior [m].
@@ -184,14 +371,15 @@ impl Fold {
     }
 
     /// Positions of the medial nodes in the slice of shape value `s`, the fold
-    /// moved by `y_shift` toward (−) or away from (+) the midline [m].
-    pub fn medial_at(&self, u: &[f64], s: f64, y_shift: f64, out: &mut Vec<[f64; 2]>) {
+    /// moved by `y_shift` toward (−) or away from (+) the midline [m]; `d` is
+    /// from `medial_displacements`.
+    pub fn medial_at(&self, d: &[f64], s: f64, y_shift: f64, out: &mut Vec<[f64; 2]>) {
         out.clear();
         out.extend(
             self.medial_ref
                 .iter()
-                .zip(&self.medial_eqs)
-                .map(|(p, e)| [p[0] + s * u[e[0]], p[1] + y_shift + s * u[e[1]]]),
+                .zip(d.chunks_exact(2))
+                .map(|(p, u)| [p[0] + s * u[0], p[1] + y_shift + s * u[1]]),
         );
     }
 
@@ -202,21 +390,38 @@ impl Fold {
 
     /// The generalized lateral displacement of each medial node (contact coordinates).
     pub fn contact_coordinates(&self, u: &[f64], out: &mut [f64]) {
-        for (o, &e) in out.iter_mut().zip(&self.contact_eqs) {
-            *o = u[e];
+        match &self.dynamics {
+            FoldDynamics::Full(_) => {
+                for (o, &e) in out.iter_mut().zip(&self.contact_eqs) {
+                    *o = u[e];
+                }
+            }
+            FoldDynamics::Reduced { basis, .. } => {
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = row_dot(&basis.medial, 2 * k + 1, u);
+                }
+            }
         }
     }
 
     /// Probe displacement (u_x, u_y) at mid-length [m].
     pub fn probe(&self, u: &[f64]) -> [f64; 2] {
-        let e = self.medial_eqs[self.probe];
-        [u[e[0]], u[e[1]]]
+        match &self.dynamics {
+            FoldDynamics::Full(_) => {
+                let e = self.medial_eqs[self.probe];
+                [u[e[0]], u[e[1]]]
+            }
+            FoldDynamics::Reduced { basis, .. } => {
+                [0, 1].map(|c| row_dot(&basis.medial, 2 * self.probe + c, u))
+            }
+        }
     }
 
     /// Adds the nodal forces of the pressure p(x) on the wetted medial segments
     /// of one slice (thesis eq. 3.12: p × segment length × width, normal to the
     /// segment, half to each end node), projected on the generalized DOFs with
-    /// `weight` = slice width × shape value [m]. `surface` is from `medial_at`.
+    /// `weight` = slice width × shape value [m], to `f`: the medial nodes'
+    /// (x, y) forces, node-major (2m). `surface` is from `medial_at`.
     pub fn add_pressure_forces(
         &self,
         surface: &[[f64; 2]],
@@ -230,17 +435,10 @@ impl Fold {
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             // The fold lies at larger y; pressure pushes along the inward normal (−dy, dx)/|ab|.
             let (fx, fy) = (-0.5 * p * weight * dy, 0.5 * p * weight * dx);
-            for e in [self.medial_eqs[k], self.medial_eqs[k + 1]] {
-                f[e[0]] += fx;
-                f[e[1]] += fy;
+            for node in [k, k + 1] {
+                f[2 * node] += fx;
+                f[2 * node + 1] += fy;
             }
-        }
-    }
-
-    /// Adds the forces of the fibre-stress growth (if on) at displacement `u`.
-    pub fn add_tension_forces(&self, u: &[f64], f: &mut [f64]) {
-        if let Some(t) = &self.tension {
-            t.add_forces(u, f);
         }
     }
 
@@ -251,7 +449,13 @@ impl Fold {
                 return Ok(r.clone());
             }
         }
-        let (dt, columns) = self.integrator.response_columns(dt, &self.contact_eqs)?;
+        let (dt, columns) = match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.response_columns(dt, &self.contact_eqs)?,
+            FoldDynamics::Reduced { integrator, basis } => {
+                let (dt, inv) = integrator.factor_for(dt)?;
+                (dt, reduced_columns(basis, &inv))
+            }
+        };
         let r = Arc::new(self.response_from(dt, columns));
         self.response = Some(r.clone());
         Ok(r)
@@ -259,13 +463,24 @@ impl Fold {
 
     /// The static response K⁻¹ Cᵀ and flexibility (for the rest state with contact).
     pub fn static_response(&mut self) -> Result<Response, NewmarkError> {
-        let columns = self.integrator.static_columns(&self.contact_eqs)?;
+        let columns = match &mut self.dynamics {
+            FoldDynamics::Full(nm) => nm.static_columns(&self.contact_eqs)?,
+            FoldDynamics::Reduced { basis, .. } => {
+                let inv: Vec<f64> = basis.lambda.iter().map(|l| 1.0 / l).collect();
+                reduced_columns(basis, &inv)
+            }
+        };
         Ok(self.response_from(0.0, columns))
     }
 
     fn response_from(&self, dt: f64, columns: Vec<f64>) -> Response {
-        let (n, m) = (self.n_dofs(), self.contact_eqs.len());
-        let flexibility = DMatrix::from_fn(m, m, |i, j| columns[j * n + self.contact_eqs[i]]);
+        let (n, m) = (self.n_coordinates(), self.contact_eqs.len());
+        let mut flexibility = DMatrix::zeros(m, m);
+        let mut coords = vec![0.0; m];
+        for j in 0..m {
+            self.contact_coordinates(&columns[j * n..(j + 1) * n], &mut coords);
+            flexibility.set_column(j, &nalgebra::DVector::from_column_slice(&coords));
+        }
         Response {
             dt,
             columns,
@@ -283,10 +498,47 @@ impl Fold {
         )
     }
 
-    /// Adds Cᵀ F to a force vector.
+    /// Adds Cᵀ F to a generalized force vector (Ψ_cᵀ F for a reduced fold).
     pub fn add_contact_forces(&self, forces: &[f64], f: &mut [f64]) {
-        for (&e, &fk) in self.contact_eqs.iter().zip(forces) {
-            f[e] += fk;
+        match &self.dynamics {
+            FoldDynamics::Full(_) => {
+                for (&e, &fk) in self.contact_eqs.iter().zip(forces) {
+                    f[e] += fk;
+                }
+            }
+            FoldDynamics::Reduced { basis, .. } => {
+                for (k, &fk) in forces.iter().enumerate() {
+                    for (j, x) in f.iter_mut().enumerate() {
+                        *x += basis.medial[(2 * k + 1, j)] * fk;
+                    }
+                }
+            }
         }
     }
+}
+
+/// Row `i` of `a` times `x`.
+fn row_dot(a: &DMatrix<f64>, i: usize, x: &[f64]) -> f64 {
+    (0..a.ncols()).map(|j| a[(i, j)] * x[j]).sum()
+}
+
+/// (index, value) of the largest |value|.
+fn largest(values: impl Iterator<Item = f64>) -> (usize, f64) {
+    values.enumerate().fold(
+        (0, 0.0f64),
+        |(i, m), (k, v)| if v.abs() > m { (k, v.abs()) } else { (i, m) },
+    )
+}
+
+/// diag(inv) Ψ_cᵀ: the reduced coordinates' answer to unit forces on the
+/// contact (medial V) DOFs, column-major (N × m).
+fn reduced_columns(basis: &ReducedBasis, inv: &[f64]) -> Vec<f64> {
+    let (n, m) = (basis.size(), basis.medial.nrows() / 2);
+    let mut cols = vec![0.0; n * m];
+    for k in 0..m {
+        for i in 0..n {
+            cols[k * n + i] = inv[i] * basis.medial[(2 * k + 1, i)];
+        }
+    }
+    cols
 }

@@ -5,6 +5,7 @@ pub mod fold;
 pub mod onset;
 pub mod pair;
 pub mod params;
+pub mod reduction;
 pub mod simulation;
 pub mod snapshot_bytes;
 pub mod tension;

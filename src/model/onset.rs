@@ -12,7 +12,7 @@
 
 use super::pair::{Inputs, ModelError, PairState, VocalFoldPair};
 use super::params::LEFT;
-use crate::solver::{lowest_modes, NewmarkState};
+use crate::solver::{lowest_modes, Newmark, NewmarkState};
 use nalgebra::{DMatrix, DVector};
 
 /// One eigenvalue of the linearized aeroelastic system.
@@ -47,6 +47,16 @@ fn err(e: impl std::fmt::Display) -> ModelError {
 }
 
 impl VocalFoldPair {
+    /// The left fold's full-order integrator: the analysis works on K and M.
+    fn left_full_mut(&mut self) -> Result<&mut Newmark, ModelError> {
+        self.folds[LEFT].full_integrator().ok_or_else(|| {
+            ModelError::Parameter(
+                "the static and stability analysis needs the full-order fold (reduction = 0)"
+                    .into(),
+            )
+        })
+    }
+
     /// The left fold's nodal forces for a symmetric displacement u (both folds).
     fn symmetric_forces(&mut self, u: &[f64], inputs: &Inputs) -> Vec<f64> {
         let n = u.len();
@@ -99,18 +109,14 @@ impl VocalFoldPair {
         let eqs = self.folds[LEFT].medial_equations();
         let m2 = eqs.len();
         // K⁻¹ E (n × 2m) and G_m = Eᵀ K⁻¹ E.
-        let cols = self.folds[LEFT]
-            .integrator
-            .static_columns(&eqs)
-            .map_err(err)?;
+        let cols = self.left_full_mut()?.static_columns(&eqs).map_err(err)?;
         let gm = DMatrix::from_fn(m2, m2, |i, j| cols[j * n + eqs[i]]);
         let scale = self.profile.thickness;
         // The residual F(u) − K u, from a load F(u) already evaluated.
         let residual = |pair: &Self, u: &[f64], mut load: Vec<f64>| {
-            pair.folds[LEFT]
-                .integrator
-                .stiffness()
-                .mul_add(u, -1.0, &mut load);
+            if let Some(nm) = pair.folds[LEFT].full_newmark() {
+                nm.stiffness().mul_add(u, -1.0, &mut load);
+            }
             load
         };
         let norm = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -143,7 +149,7 @@ impl VocalFoldPair {
                 }
             }
             // δ = K⁻¹(r + E y), (I − J_m G_m) y = J_m Eᵀ K⁻¹ r.
-            let kr = self.folds[LEFT].integrator.static_solve(&r).map_err(err)?;
+            let kr = self.left_full_mut()?.static_solve(&r).map_err(err)?;
             let ekr = DVector::from_fn(m2, |i, _| kr[eqs[i]]);
             let lhs = DMatrix::<f64>::identity(m2, m2) - &jm * &gm;
             let y = lhs
@@ -191,10 +197,9 @@ impl VocalFoldPair {
         guess: Option<&PairState>,
     ) -> Result<Stability, ModelError> {
         let s = self.static_equilibrium(inputs, guess)?;
-        let fold = &self.folds[LEFT];
-        let damping = fold.integrator.damping();
-        let modes = lowest_modes(fold.integrator.stiffness(), fold.integrator.mass(), n_modes)
-            .map_err(err)?;
+        let nm = self.left_full_mut()?;
+        let damping = nm.damping();
+        let modes = lowest_modes(nm.stiffness(), nm.mass(), n_modes).map_err(err)?;
         let nm = modes.eigenvalues.len();
         let u0 = s.folds[LEFT].u.clone();
         let f0 = self.symmetric_forces(&u0, inputs);

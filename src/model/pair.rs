@@ -143,6 +143,10 @@ pub struct VocalFoldPair {
     /// Deformed medial surface of each fold in each slice (filled by `flow`).
     surfaces: [Vec<Vec<[f64; 2]>>; 2],
     channels: Vec<ChannelBuffers>,
+    /// Medial (U, V) displacements of each fold, node-major (filled by `flow`).
+    medial: [Vec<f64>; 2],
+    /// Medial nodal forces of the flow, node-major, and each fold's generalized load.
+    medial_forces: [Vec<f64>; 2],
     forces: [Vec<f64>; 2],
     /// Contact coordinates of each fold and their sum Δ = v_L + v_R.
     coords: [Vec<f64>; 2],
@@ -184,6 +188,7 @@ impl VocalFoldPair {
                 ap: p.ap(),
                 damping,
                 dynamic_tension: p.dynamic_tension,
+                reduced_modes: (p.reduction == 1).then_some(p.n_modes as usize),
             })
             .map_err(ModelError::Parameter)
         };
@@ -224,7 +229,7 @@ impl VocalFoldPair {
             widths: slices.width.clone(),
             shapes: slices.shape.clone(),
         };
-        let forces = [vec![0.0; folds[0].n_dofs()], vec![0.0; folds[1].n_dofs()]];
+        let forces = [0, 1].map(|i| vec![0.0; folds[i].n_coordinates()]);
         Ok(Self {
             flow: FlowParams {
                 rho: p.rho_air,
@@ -244,6 +249,8 @@ impl VocalFoldPair {
             slices,
             folds,
             surfaces: [0, 1].map(|_| vec![Vec::new(); n_slices]),
+            medial: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
+            medial_forces: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
             forces,
             coords: [vec![0.0; n], vec![0.0; n]],
             delta: vec![0.0; n],
@@ -272,11 +279,14 @@ impl VocalFoldPair {
 
     /// The flow for the geometry of `s` and the given inputs (channels of every slice).
     pub fn flow(&mut self, s: &PairState, inputs: &Inputs) -> GlottalFlow {
+        for side in [LEFT, RIGHT] {
+            self.folds[side].medial_displacements(&s.folds[side].u, &mut self.medial[side]);
+        }
         for j in 0..self.slices.len() {
             let sj = self.slices.shape[j];
             for side in [LEFT, RIGHT] {
                 self.folds[side].medial_at(
-                    &s.folds[side].u,
+                    &self.medial[side],
                     sj,
                     self.y_shift,
                     &mut self.surfaces[side][j],
@@ -317,18 +327,18 @@ impl VocalFoldPair {
         // `flow` leaves the medial surfaces of `s` in `self.surfaces`.
         let sol = self.flow(s, inputs);
         for side in [LEFT, RIGHT] {
-            let f = &mut self.forces[side];
-            f.fill(0.0);
-            let fold = &self.folds[side];
+            let fm = &mut self.medial_forces[side];
+            fm.fill(0.0);
+            let fold = &mut self.folds[side];
             for (j, sj) in sol.slices.iter().enumerate() {
                 fold.add_pressure_forces(
                     &self.surfaces[side][j],
                     |x| sj.pressure_at(x),
                     self.slices.width[j] * self.slices.shape[j],
-                    f,
+                    fm,
                 );
             }
-            fold.add_tension_forces(&s.folds[side].u, f);
+            fold.generalized_forces(&s.folds[side].u, fm, &mut self.forces[side]);
         }
         sol
     }
@@ -390,7 +400,7 @@ impl VocalFoldPair {
     /// At rest at `t0` under the inputs: the folds pressed together as far as the
     /// rest gap says (static contact equilibrium K u₀ = Cᵀ F), q̇ = 0, M q̈ = F₀ − K u₀.
     pub fn initial_state(&mut self, inputs: &Inputs, t0: f64) -> Result<PairState, ModelError> {
-        let n = [self.folds[0].n_dofs(), self.folds[1].n_dofs()];
+        let n = [self.folds[0].n_coordinates(), self.folds[1].n_coordinates()];
         let zero = |n: usize| NewmarkState {
             u: vec![0.0; n],
             v: vec![0.0; n],
@@ -416,7 +426,6 @@ impl VocalFoldPair {
             self.folds[side].add_contact_forces(&contact, &mut f);
             let u = std::mem::take(&mut s.folds[side].u);
             s.folds[side] = self.folds[side]
-                .integrator
                 .initial_state_at(u, &f)
                 .map_err(numerical)?;
         }
@@ -478,7 +487,7 @@ impl VocalFoldPair {
         let dt_used = if self.shared {
             let forces: [&[f64]; 2] = [&self.forces[LEFT], &self.forces[RIGHT]];
             let fold = &mut self.folds[LEFT];
-            match fold.integrator.predict_many(&[left, right], &forces, dt) {
+            match fold.predict_many(&[left, right], &forces, dt) {
                 Ok(dt) => dt,
                 Err(e) => return Err(factor_failure(fold, e)),
             }
@@ -486,10 +495,7 @@ impl VocalFoldPair {
             let mut used = dt;
             for (side, st) in [(LEFT, left), (RIGHT, right)] {
                 let fold = &mut self.folds[side];
-                used = match fold
-                    .integrator
-                    .predict_many(&[st], &[&self.forces[side]], dt)
-                {
+                used = match fold.predict_many(&[st], &[&self.forces[side]], dt) {
                     Ok(dt) => dt,
                     Err(e) => return Err(factor_failure(fold, e)),
                 };
@@ -502,7 +508,7 @@ impl VocalFoldPair {
             (LEFT, LEFT, 0),
             (RIGHT, right_fold, usize::from(self.shared)),
         ] {
-            let u = self.folds[fold].integrator.predicted(col);
+            let u = self.folds[fold].predicted(col);
             self.folds[side].contact_coordinates(u, &mut self.coords[side]);
         }
         self.sum_coordinates();
@@ -520,21 +526,15 @@ impl VocalFoldPair {
                 &[(LEFT, 0), (RIGHT, 0)]
             };
             for &(fold, col) in systems {
-                r[fold].apply(&f, self.folds[fold].integrator.predicted_mut(col));
+                r[fold].apply(&f, self.folds[fold].predicted_mut(col));
             }
         }
         let [left, right] = &mut s.folds;
         if self.shared {
-            self.folds[LEFT]
-                .integrator
-                .finish_many(&mut [left, right], dt_used);
+            self.folds[LEFT].finish_many(&mut [left, right], dt_used);
         } else {
-            self.folds[LEFT]
-                .integrator
-                .finish_many(&mut [left], dt_used);
-            self.folds[RIGHT]
-                .integrator
-                .finish_many(&mut [right], dt_used);
+            self.folds[LEFT].finish_many(&mut [left], dt_used);
+            self.folds[RIGHT].finish_many(&mut [right], dt_used);
         }
         Ok(())
     }
@@ -549,7 +549,7 @@ impl VocalFoldPair {
             )));
         }
         for (side, name) in [(LEFT, "left"), (RIGHT, "right")] {
-            let (st, n) = (&s.folds[side], self.folds[side].n_dofs());
+            let (st, n) = (&s.folds[side], self.folds[side].n_coordinates());
             for (what, v) in [("u", &st.u), ("v", &st.v), ("a", &st.a)] {
                 if v.len() != n {
                     return Err(ModelError::Parameter(format!(
@@ -571,20 +571,14 @@ impl VocalFoldPair {
         for (side, name) in [(LEFT, "left"), (RIGHT, "right")] {
             let st = &s.folds[side];
             let finite = st.u.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
-            let (eq, umax) = st.u.iter().enumerate().fold((0, 0.0f64), |(i, m), (k, v)| {
-                if v.abs() > m {
-                    (k, v.abs())
-                } else {
-                    (i, m)
-                }
-            });
+            let (umax, place) = self.folds[side].max_displacement(&st.u);
             if !finite || umax > self.blowup_limit {
                 return Err(ModelError::Diverged(format!(
                     "the {name} fold blew up at t = {:.6} s: max |u| = {umax:.3e} m (limit {:.3e} m, half the fold depth) \
                      in {}{}",
                     s.time,
                     self.blowup_limit,
-                    self.folds[side].describe_equation(eq),
+                    place,
                     if finite { "" } else { "; the state is not finite" }
                 )));
             }

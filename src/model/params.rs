@@ -55,6 +55,10 @@ pub struct Parameters {
     pub n_slices: i32,
     /// Most internal steps of one communication step.
     pub max_internal_steps: i32,
+    /// Fold dynamics: 0 full-order, 1 reduced.
+    pub reduction: i32,
+    /// Lowest modes kept by the reduced fold.
+    pub n_modes: i32,
     /// Couple through pressure waves instead of pressures.
     pub wave_ports: bool,
     /// Areas of the tube sections that meet the glottis below and above [m²].
@@ -165,6 +169,8 @@ impl Default for Parameters {
             rest_gap: 0.0,
             n_slices: 0,
             max_internal_steps: 0,
+            reduction: 0,
+            n_modes: 0,
             wave_ports: false,
             a_sub: 0.0,
             a_supra: 0.0,
@@ -286,6 +292,8 @@ impl Parameters {
         match r {
             vr::AP_MODEL => self.ap_model = value,
             vr::MAX_INTERNAL_STEPS => self.max_internal_steps = value,
+            vr::REDUCTION => self.reduction = value,
+            vr::N_MODES => self.n_modes = value,
             vr::N_SLICES => {
                 if value % 2 != 0 {
                     return Err(ParamError(format!(
@@ -307,6 +315,8 @@ impl Parameters {
         match r {
             vr::AP_MODEL => Some(self.ap_model),
             vr::MAX_INTERNAL_STEPS => Some(self.max_internal_steps),
+            vr::REDUCTION => Some(self.reduction),
+            vr::N_MODES => Some(self.n_modes),
             vr::N_SLICES => Some(self.n_slices),
             _ => None,
         }

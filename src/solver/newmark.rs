@@ -16,9 +16,9 @@ use std::sync::Arc;
 pub const BETA: f64 = 0.25;
 pub const GAMMA: f64 = 0.5;
 /// Factorizations kept for distinct step sizes (the nominal Δt and one other).
-const CACHE_SIZE: usize = 2;
+pub(crate) const CACHE_SIZE: usize = 2;
 /// Relative tolerance within which a step size counts as the cached one.
-const DT_MATCH: f64 = 1e-9;
+pub(crate) const DT_MATCH: f64 = 1e-9;
 
 /// Rayleigh damping C = alpha M + beta K.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,17 +68,17 @@ impl fmt::Display for NewmarkError {
 impl std::error::Error for NewmarkError {}
 
 /// The Newmark constants of a step Δt (thesis eqs. 2.33–2.39).
-struct Coefficients {
-    c0: f64,
-    c1: f64,
-    c2: f64,
-    c3: f64,
-    c4: f64,
-    c5: f64,
+pub(crate) struct Coefficients {
+    pub c0: f64,
+    pub c1: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub c4: f64,
+    pub c5: f64,
 }
 
 impl Coefficients {
-    fn new(dt: f64) -> Self {
+    pub fn new(dt: f64) -> Self {
         let (b, g) = (BETA, GAMMA);
         Self {
             c0: 1.0 / (b * dt * dt),
@@ -87,6 +87,26 @@ impl Coefficients {
             c3: 1.0 / (2.0 * b) - 1.0,
             c4: g / b - 1.0,
             c5: dt * (g / (2.0 * b) - 1.0),
+        }
+    }
+}
+
+/// The second half of a Newmark step for states whose u_{n+1} are the columns
+/// of `predicted` (one per state, n each): eqs. 2.36 (acceleration) and 2.33
+/// (velocity). Shared by the full-order and the reduced integrator.
+pub(crate) fn finish_states(
+    predicted: &[f64],
+    n: usize,
+    states: &mut [&mut NewmarkState],
+    dt: f64,
+) {
+    let c = Coefficients::new(dt);
+    for (s, u_next) in states.iter_mut().zip(predicted.chunks_exact(n)) {
+        for (i, &u_new) in u_next.iter().enumerate() {
+            let a_new = c.c0 * (u_new - s.u[i]) - c.c2 * s.v[i] - c.c3 * s.a[i]; // eq. 2.36
+            s.v[i] += dt * ((1.0 - GAMMA) * s.a[i] + GAMMA * a_new); // eq. 2.33
+            s.a[i] = a_new;
+            s.u[i] = u_new;
         }
     }
 }
@@ -349,17 +369,7 @@ impl Newmark {
             self.predicted_cols,
             "finish the systems predicted"
         );
-        let c = Coefficients::new(dt);
-        let n = self.n();
-        for (col, s) in states.iter_mut().enumerate() {
-            let u_next = &self.rhs[col * n..(col + 1) * n];
-            for (i, &u_new) in u_next.iter().enumerate() {
-                let a_new = c.c0 * (u_new - s.u[i]) - c.c2 * s.v[i] - c.c3 * s.a[i]; // eq. 2.36
-                s.v[i] += dt * ((1.0 - GAMMA) * s.a[i] + GAMMA * a_new); // eq. 2.33
-                s.a[i] = a_new;
-                s.u[i] = u_new;
-            }
-        }
+        finish_states(&self.rhs, self.n(), states, dt);
     }
 
     /// The columns K̂(Δt)⁻¹ e_i for the equations `eqs` (n × m, column-major): how

@@ -44,9 +44,9 @@ PRESSURES = [100, 200, 300, 400, 500, 600, 800, 1000, 1200, 1400, 1600, 1800, 20
 FACTORS = [0.5, 0.7, 0.85, 1.0, 1.25, 1.5, 2.0]
 
 
-def simulate(settings, p_sub=800.0, stop=0.5, window=0.3, tag='case'):
+def simulate(settings, p_sub=800.0, stop=0.5, window=0.3, tag='case', out_dir=OUT):
     """Runs the CLI, returns the source metrics of the last `window` seconds (or the error)."""
-    path = os.path.join(OUT, 'runs', tag + '.csv')
+    path = os.path.join(out_dir, 'runs', tag + '.csv')
     os.makedirs(os.path.dirname(path), exist_ok=True)
     args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--p-sub', str(p_sub), '--out', path]
     for k, v in settings.items():

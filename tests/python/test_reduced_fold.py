@@ -1,0 +1,69 @@
+"""The reduced fold through the FMU (reduction = 1, Co-Simulation in FMPy) against the
+full-order default run at the same mesh and parameters, 800 Pa, over the last 0.15 s of
+0.3 s. The tolerances are issue 9's; what the basis does not meet is a known miss
+(strict xfail), measured in results/reduction/report.md (tests/python/reduction_study.py)."""
+import fmpy
+import pytest
+
+from analysis import source_metrics
+
+N_MODES = 80
+TOLERANCE = {'F0_Hz': 0.01, 'mean_flow_cm3_s': 0.02, 'ac_flow_cm3_s': 0.03, 'mfdr_L_s2': 0.05}
+KNOWN_MISSES = {
+    'mean_flow_cm3_s': 'the reduced fold passes 2-2.5 % more mean flow at 80-160 modes '
+                       '(results/reduction/report.md); the error stops shrinking with the basis',
+}
+
+
+@pytest.fixture(scope='module')
+def reduced_run(fmu_path):
+    return fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
+                             start_values={'p_sub': 800.0, 'reduction': 1, 'n_modes': N_MODES})
+
+
+@pytest.fixture(scope='module')
+def metrics(default_run, reduced_run):
+    return source_metrics(default_run, 0.15), source_metrics(reduced_run, 0.15)
+
+
+@pytest.mark.parametrize('measure', sorted(TOLERANCE))
+def test_reduced_fold_matches_the_full_order_fold(measure, metrics, request):
+    if measure in KNOWN_MISSES:
+        request.node.add_marker(pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[measure]))
+    full, reduced = metrics
+    assert full['cycles'] >= 20 and reduced['cycles'] >= 20, 'both should phonate'
+    err = reduced[measure] / full[measure] - 1.0
+    assert abs(err) <= TOLERANCE[measure], f'{measure}: {reduced[measure]:.4g} vs {full[measure]:.4g} ({err:+.2%})'
+
+
+def test_reduced_closed_quotient_matches(metrics):
+    full, reduced = metrics
+    assert abs(reduced['closed_quotient'] - full['closed_quotient']) <= 0.03
+
+
+def test_reduced_state_serializes_and_continues_bit_identically(fmu_path, tmp_path):
+    import fmu_slaves
+    unpacked = fmu_slaves.unpack('VocalFold', tmp_path)
+    a, vr = fmu_slaves.slave(unpacked)
+    a.setupExperiment(startTime=0.0)
+    a.enterInitializationMode()
+    a.setInteger([vr['reduction'], vr['n_modes']], [1, 20])
+    a.setReal([vr['p_sub']], [800.0])
+    a.exitInitializationMode()
+    for k in range(20):
+        a.doStep(k * 1e-3, 1e-3)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    outs = [vr['Q'], vr['right.probe_uy']]
+    ref = []
+    for k in range(20, 30):
+        a.doStep(k * 1e-3, 1e-3)
+        ref.append(a.getReal(outs))
+    b, _ = fmu_slaves.started(unpacked)
+    b.setFMUstate(b.deSerializeFMUstate(blob))
+    got = []
+    for k in range(20, 30):
+        b.doStep(k * 1e-3, 1e-3)
+        got.append(b.getReal(outs))
+    assert got == ref
+    a.freeInstance()
+    b.freeInstance()

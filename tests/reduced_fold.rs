@@ -1,0 +1,106 @@
+//! The reduced fold (reduction = 1) against the full-order fold it reduces,
+//! with answers that do not come from the reduction itself:
+//! - a complete basis is the full-order model in other coordinates, so a run
+//!   with every mode repeats the full-order run to round-off;
+//! - the basis contains K⁻¹ Cᵀ, so the reduced static flexibility of the
+//!   contact DOFs equals the full-order one (K's own factor);
+//! - Rayleigh–Ritz: the kept modes' frequencies are the full ones, and every
+//!   reduced eigenvalue bounds the full one of the same rank from above.
+
+use vocalfold::model::{Inputs, Simulation, VocalFoldPair};
+use vocalfold::model_description::vr;
+use vocalfold::solver::lowest_modes;
+
+/// A coarse section (dense eigen-solver path, every mode affordable).
+const COARSE_MESH: f64 = 1.0e-3;
+
+fn params(reduction: i32, n_modes: i32, mesh: f64) -> vocalfold::model::Parameters {
+    let mut sim = Simulation::new(None);
+    sim.set_real(vr::MESH_SIZE, mesh).unwrap();
+    sim.set_integer(vr::REDUCTION, reduction).unwrap();
+    sim.set_integer(vr::N_MODES, n_modes).unwrap();
+    sim.params.clone()
+}
+
+fn run(reduction: i32, n_modes: i32, mesh: f64, p_sub: f64, t: f64, h: f64) -> Vec<[f64; 4]> {
+    let mut sim = Simulation::new(None);
+    sim.set_real(vr::MESH_SIZE, mesh).unwrap();
+    sim.set_integer(vr::REDUCTION, reduction).unwrap();
+    sim.set_integer(vr::N_MODES, n_modes).unwrap();
+    sim.set_real(vr::P_SUB, p_sub).unwrap();
+    sim.initialize().unwrap();
+    let mut rows = Vec::new();
+    for _ in 0..(t / h).round() as usize {
+        sim.do_step(h).unwrap();
+        let o = sim.outputs().unwrap();
+        rows.push([o.q, o.a_min, o.probe[1][1], o.contact_force]);
+    }
+    rows
+}
+
+#[test]
+fn a_complete_basis_repeats_the_full_order_run() {
+    let n = VocalFoldPair::new(&params(0, 1, COARSE_MESH), None)
+        .unwrap()
+        .folds[0]
+        .n_dofs();
+    assert!(
+        n <= vocalfold::solver::DENSE_LIMIT,
+        "{n} DOFs: coarsen the test mesh"
+    );
+    let full = run(0, 1, COARSE_MESH, 800.0, 0.03, 1e-4);
+    let reduced = run(1, n as i32, COARSE_MESH, 800.0, 0.03, 1e-4);
+    let scale: [f64; 4] =
+        std::array::from_fn(|c| full.iter().fold(0.0f64, |m, r| m.max(r[c].abs())));
+    assert!(scale[0] > 1e-5, "the folds should move");
+    for (a, b) in full.iter().zip(&reduced) {
+        for c in 0..4 {
+            let tol = 1e-6 * scale[c].max(1e-12);
+            assert!(
+                (a[c] - b[c]).abs() <= tol,
+                "output {c}: {} vs {}",
+                a[c],
+                b[c]
+            );
+        }
+    }
+}
+
+#[test]
+fn the_reduced_static_flexibility_of_the_medial_surface_is_exact() {
+    for n_modes in [5, 40] {
+        let mut full = VocalFoldPair::new(&params(0, 1, 3e-4), None).unwrap();
+        let mut red = VocalFoldPair::new(&params(1, n_modes, 3e-4), None).unwrap();
+        let g_full = full.folds[0].static_response().unwrap().flexibility;
+        let g_red = red.folds[0].static_response().unwrap().flexibility;
+        let err = (&g_full - &g_red).abs().max() / g_full.abs().max();
+        assert!(err < 1e-8, "n_modes {n_modes}: relative error {err:e}");
+    }
+}
+
+#[test]
+fn kept_modes_are_exact_and_the_rest_bound_the_full_spectrum_from_above() {
+    let mut full = VocalFoldPair::new(&params(0, 1, 3e-4), None).unwrap();
+    let red = VocalFoldPair::new(&params(1, 20, 3e-4), None).unwrap();
+    let basis = red.folds[0].reduced_basis().unwrap();
+    let nm = full.folds[0].full_integrator().unwrap();
+    let exact = lowest_modes(nm.stiffness(), nm.mass(), basis.size())
+        .unwrap()
+        .eigenvalues;
+    for (k, (l, e)) in basis.lambda.iter().zip(&exact).enumerate() {
+        if k < 20 {
+            assert!((l / e - 1.0).abs() < 1e-8, "mode {k}: {l} vs {e}");
+        } else {
+            assert!(*l >= e * (1.0 - 1e-9), "rank {k}: {l} < {e}");
+        }
+    }
+}
+
+#[test]
+fn the_onset_analysis_asks_for_the_full_order_fold() {
+    let mut red = VocalFoldPair::new(&params(1, 20, 3e-4), None).unwrap();
+    let e = red
+        .static_equilibrium(&Inputs::pressures(300.0, 0.0), None)
+        .unwrap_err();
+    assert!(e.to_string().contains("reduction = 0"), "{e}");
+}
