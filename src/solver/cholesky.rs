@@ -3,7 +3,7 @@
 //! numeric factor per matrix; solves with a work buffer allocated once.
 
 use crate::assembly::SymMatrix;
-use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
@@ -58,6 +58,146 @@ fn failed_equation(symbolic: &SymbolicCholesky<usize>, index: usize) -> Option<u
 pub struct SparseCholesky {
     symbolic: Arc<SymbolicCholesky<usize>>,
     l_values: Vec<f64>,
+    /// The same L laid out for `SimplicialSolve`, when faer chose a simplicial factor.
+    simplicial: Option<SimplicialSolve>,
+}
+
+/// L of a simplicial factor split into its reciprocal diagonal and its strictly
+/// lower part (CSC, 32-bit row indices), plus the fill-reducing ordering. The
+/// solves of one and two right-hand sides (a fold, a symmetric pair of folds:
+/// every time step) walk it with the columns interleaved row by row, so that
+/// each entry of L is read once for both and no division is left in the loop.
+/// Measured against faer 0.24's own simplicial solve in `vocalfold bench`.
+struct SimplicialSolve {
+    inv_diag: Vec<f64>,
+    col_ptr: Vec<usize>,
+    rows: Vec<u32>,
+    vals: Vec<f64>,
+    /// The strictly lower part by rows (CSR), for the forward sweep.
+    row_ptr: Vec<usize>,
+    cols: Vec<u32>,
+    row_vals: Vec<f64>,
+    /// `fwd[new] = old`, if the factor is permuted.
+    fwd: Option<Vec<usize>>,
+}
+
+impl SimplicialSolve {
+    fn new(symbolic: &SymbolicCholesky<usize>, l_values: &[f64]) -> Option<Self> {
+        let SymbolicCholeskyRaw::Simplicial(s) = symbolic.raw() else {
+            return None;
+        };
+        let (ptr, idx) = (s.col_ptr(), s.row_idx());
+        let n = symbolic.nrows();
+        if n > u32::MAX as usize {
+            return None;
+        }
+        let mut out = Self {
+            inv_diag: Vec::with_capacity(n),
+            col_ptr: Vec::with_capacity(n + 1),
+            rows: Vec::with_capacity(idx.len().saturating_sub(n)),
+            vals: Vec::with_capacity(idx.len().saturating_sub(n)),
+            row_ptr: Vec::new(),
+            cols: Vec::new(),
+            row_vals: Vec::new(),
+            fwd: symbolic.perm().map(|p| p.arrays().0.to_vec()),
+        };
+        out.col_ptr.push(0);
+        for j in 0..n {
+            // faer stores each column's diagonal first.
+            let (start, end) = (ptr[j], ptr[j + 1]);
+            if start == end || idx[start] != j {
+                return None;
+            }
+            out.inv_diag.push(1.0 / l_values[start]);
+            for k in start + 1..end {
+                out.rows.push(idx[k] as u32);
+                out.vals.push(l_values[k]);
+            }
+            out.col_ptr.push(out.rows.len());
+        }
+        // The same entries by rows: count, offsets, fill (columns ascending in each row).
+        let mut count = vec![0usize; n + 1];
+        for &r in &out.rows {
+            count[r as usize + 1] += 1;
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        out.row_ptr = count.clone();
+        out.cols = vec![0; out.rows.len()];
+        out.row_vals = vec![0.0; out.rows.len()];
+        for j in 0..n {
+            for k in out.col_ptr[j]..out.col_ptr[j + 1] {
+                let r = out.rows[k] as usize;
+                out.cols[count[r]] = j as u32;
+                out.row_vals[count[r]] = out.vals[k];
+                count[r] += 1;
+            }
+        }
+        Some(out)
+    }
+
+    /// Σ_k v_k x[i_k] for each of the C interleaved columns, in four partial sums
+    /// so that the adds do not wait on each other (one chain would cost an add
+    /// latency per entry).
+    fn gather<const C: usize>(idx: &[u32], vals: &[f64], x: &[[f64; C]]) -> [f64; C] {
+        let mut acc = [[0.0f64; C]; 4];
+        let (ic, vc) = (idx.chunks_exact(4), vals.chunks_exact(4));
+        let (it, vt) = (ic.remainder(), vc.remainder());
+        for (i4, v4) in ic.zip(vc) {
+            for k in 0..4 {
+                let xr = x[i4[k] as usize];
+                for c in 0..C {
+                    acc[k][c] += v4[k] * xr[c];
+                }
+            }
+        }
+        for (&i, &v) in it.iter().zip(vt) {
+            let xr = x[i as usize];
+            for c in 0..C {
+                acc[0][c] += v * xr[c];
+            }
+        }
+        std::array::from_fn(|c| (acc[0][c] + acc[1][c]) + (acc[2][c] + acc[3][c]))
+    }
+
+    /// Solves L Lᵀ x = b for `C` right-hand sides, `x` holding them row-interleaved:
+    /// L y = b by rows, then Lᵀ x = y by the columns of L, both as dot products.
+    fn solve<const C: usize>(&self, x: &mut [[f64; C]]) {
+        let n = self.inv_diag.len();
+        for i in 0..n {
+            let (a, b) = (self.row_ptr[i], self.row_ptr[i + 1]);
+            let s = Self::gather(&self.cols[a..b], &self.row_vals[a..b], x);
+            for c in 0..C {
+                x[i][c] = (x[i][c] - s[c]) * self.inv_diag[i];
+            }
+        }
+        for j in (0..n).rev() {
+            let (a, b) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            let s = Self::gather(&self.rows[a..b], &self.vals[a..b], x);
+            for c in 0..C {
+                x[j][c] = (x[j][c] - s[c]) * self.inv_diag[j];
+            }
+        }
+    }
+
+    /// Gathers the C columns of `b` (column-major, n each) into interleaved, permuted
+    /// rows, solves, and scatters back.
+    fn solve_columns<const C: usize>(&self, b: &mut [f64], x: &mut [[f64; C]]) {
+        let n = self.inv_diag.len();
+        let old = |i: usize| self.fwd.as_ref().map_or(i, |f| f[i]);
+        for (i, xi) in x.iter_mut().enumerate() {
+            for c in 0..C {
+                xi[c] = b[c * n + old(i)];
+            }
+        }
+        self.solve(x);
+        for (i, xi) in x.iter().enumerate() {
+            for c in 0..C {
+                b[c * n + old(i)] = xi[c];
+            }
+        }
+    }
 }
 
 impl fmt::Debug for SparseCholesky {
@@ -144,7 +284,12 @@ impl SparseCholesky {
                     equation: failed_equation(&symbolic, index),
                 }
             })?;
-        Ok(Self { symbolic, l_values })
+        let simplicial = SimplicialSolve::new(&symbolic, &l_values);
+        Ok(Self {
+            symbolic,
+            l_values,
+            simplicial,
+        })
     }
 
     /// Number of stored entries of L.
@@ -159,9 +304,11 @@ impl SparseCholesky {
 
     /// Work buffer for `solve_columns_in_place` with `columns` right-hand sides.
     pub fn workspace_for(&self, columns: usize) -> MemBuffer {
+        let n = self.symbolic.nrows();
         MemBuffer::new(
             self.symbolic
-                .solve_in_place_scratch::<f64>(columns, Par::Seq),
+                .solve_in_place_scratch::<f64>(columns, Par::Seq)
+                .or(StackReq::new::<[f64; 2]>(n)),
         )
     }
 
@@ -174,6 +321,17 @@ impl SparseCholesky {
     /// the other in `b`; `work` comes from `workspace_for(columns)`.
     pub fn solve_columns_in_place(&self, b: &mut [f64], columns: usize, work: &mut MemBuffer) {
         let n = self.symbolic.nrows();
+        if let (Some(s), 1 | 2) = (&self.simplicial, columns) {
+            let stack = MemStack::new(work);
+            if columns == 1 {
+                let (mut x, _) = stack.make_with(n, |_| [0.0f64; 1]);
+                s.solve_columns(b, &mut x);
+            } else {
+                let (mut x, _) = stack.make_with(n, |_| [0.0f64; 2]);
+                s.solve_columns(b, &mut x);
+            }
+            return;
+        }
         let rhs = MatMut::from_column_major_slice_mut(b, n, columns);
         LltRef::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
             Conj::No,
@@ -228,6 +386,51 @@ mod tests {
                 },
                 "n = {n}"
             );
+        }
+    }
+
+    #[test]
+    fn the_interleaved_simplicial_solve_equals_faers_own() {
+        // A permuted simplicial factor of an SPD matrix: our one- and two-column
+        // solves against faer's LltRef solve of the same factor, and A x = b.
+        let n = 60;
+        let pairs: Vec<_> = (1..n)
+            .map(|i| (0, i))
+            .chain((2..n).map(|i| (i - 2, i)))
+            .collect();
+        let mut a = with_one_negative_pivot(n, &pairs, 0);
+        a.mat.val_mut()[0] = 1e3 * n as f64; // make it positive definite again
+        let symbolic = SparseCholesky::analyse(&a).unwrap();
+        assert!(matches!(symbolic.raw(), SymbolicCholeskyRaw::Simplicial(_)));
+        assert!(symbolic.perm().is_some());
+        let f = SparseCholesky::factor(symbolic, &a).unwrap();
+        assert!(f.simplicial.is_some());
+        for cols in [1, 2, 3] {
+            let b: Vec<f64> = (0..n * cols)
+                .map(|k| ((k * 7919) % 101) as f64 - 50.0)
+                .collect();
+            let mut ours = b.clone();
+            f.solve_columns_in_place(&mut ours, cols, &mut f.workspace_for(cols));
+            let mut theirs = b.clone();
+            LltRef::new(&f.symbolic, &f.l_values).solve_in_place_with_conj(
+                Conj::No,
+                MatMut::from_column_major_slice_mut(&mut theirs, n, cols),
+                Par::Seq,
+                MemStack::new(&mut f.workspace_for(cols)),
+            );
+            for c in 0..cols {
+                let x = &ours[c * n..(c + 1) * n];
+                let mut r = b[c * n..(c + 1) * n].to_vec();
+                a.mul_add(x, -1.0, &mut r);
+                let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!(
+                    r.iter().all(|v| v.abs() < 1e-12 * scale),
+                    "residual, {cols} columns"
+                );
+                for (p, q) in x.iter().zip(&theirs[c * n..(c + 1) * n]) {
+                    assert!((p - q).abs() <= 1e-13 * q.abs().max(1e-3), "{p} vs {q}");
+                }
+            }
         }
     }
 
