@@ -58,6 +58,9 @@ struct TypeElement {
     min: Option<String>,
     #[serde(rename = "@max")]
     max: Option<String>,
+    /// 1-based index of the state this variable is the derivative of.
+    #[serde(rename = "@derivative")]
+    derivative: Option<usize>,
 }
 
 #[derive(Deserialize)]
@@ -86,6 +89,8 @@ struct ScalarVariable {
 struct ModelStructure {
     #[serde(rename = "Outputs")]
     outputs: Option<Unknowns>,
+    #[serde(rename = "Derivatives")]
+    derivatives: Option<Unknowns>,
 }
 
 #[derive(Deserialize)]
@@ -210,6 +215,37 @@ fn generate(path: &str) -> String {
             desc,
         );
     }
+    // Model Exchange: the states in the order of <Derivatives>, and their derivatives.
+    let vars = &md.variables.variables;
+    let mut states = String::new();
+    let mut derivatives = String::new();
+    let mut declared = BTreeSet::new();
+    for (i, v) in vars.iter().enumerate() {
+        if v.real.as_ref().and_then(|r| r.derivative).is_some() {
+            declared.insert(i + 1);
+        }
+    }
+    let listed_derivatives: Vec<usize> = md
+        .structure
+        .derivatives
+        .as_ref()
+        .map(|d| d.unknowns.iter().map(|u| u.index).collect())
+        .unwrap_or_default();
+    assert_eq!(
+        listed_derivatives.iter().copied().collect::<BTreeSet<_>>(),
+        declared,
+        "{path}: <ModelStructure><Derivatives> must list exactly the variables with a derivative attribute"
+    );
+    for &d in &listed_derivatives {
+        let der = &vars[d - 1];
+        let state = der
+            .real
+            .as_ref()
+            .and_then(|r| r.derivative)
+            .expect("declared");
+        let _ = write!(states, "{}, ", vars[state - 1].value_reference);
+        let _ = write!(derivatives, "{}, ", der.value_reference);
+    }
     let listed: BTreeSet<usize> = md
         .structure
         .outputs
@@ -240,6 +276,10 @@ fn generate(path: &str) -> String {
     let _ = writeln!(
         out,
         "/// Value references, named after the variables.\npub mod vr {{\n{consts}}}"
+    );
+    let _ = writeln!(
+        out,
+        "/// Model Exchange: value references of the continuous states, in the order of\n/// <Derivatives>, and of their derivatives (empty without Model Exchange).\npub const STATES: &[u32] = &[{states}];\npub const DERIVATIVES: &[u32] = &[{derivatives}];"
     );
     let _ = writeln!(
         out,

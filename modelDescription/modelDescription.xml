@@ -3,12 +3,14 @@
 <fmiModelDescription fmiVersion="2.0" modelName="VocalFold" guid="{6f1c2a9e-3b7d-4e85-9a41-0c5d2e7b8f13}"
   description="Finite-element model of a pair of human vocal folds (three-layer, transversely isotropic, plane strain) driven by quasi-steady Bernoulli airflow, after Greiss 2015."
   generationTool="VocalFold" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="VocalFold" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="VocalFold" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>
     <Unit name="m2"><BaseUnit m="2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
     <Unit name="Pa.s"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
@@ -181,6 +183,452 @@
     <ScalarVariable name="max_internal_steps" valueReference="194" causality="parameter" variability="fixed" initial="exact" description="The most internal Newmark steps one fmi2DoStep may take (a bound on the work of one call; at the default dt, 44100 steps are 1 s of model time and about 10 s of wall time). A step that needs more is refused up front with fmi2Discard (state kept; take smaller communication steps or raise this bound)."><Integer start="44100" min="1" max="100000000"/></ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="profile_file" valueReference="150" causality="parameter" variability="fixed" initial="exact" description="Three-layer profile JSON (see README); empty: the default profile in resources/. Relative paths are taken from the FMU resources folder."><String start=""/></ScalarVariable>
+    <!-- me-states: begin (tests/python/me_states.py) -->
+    <ScalarVariable name="left.q[1]" valueReference="10000" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 1 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[2]" valueReference="10001" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 2 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[3]" valueReference="10002" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 3 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[4]" valueReference="10003" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 4 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[5]" valueReference="10004" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 5 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[6]" valueReference="10005" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 6 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[7]" valueReference="10006" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 7 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[8]" valueReference="10007" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 8 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[9]" valueReference="10008" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 9 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[10]" valueReference="10009" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 10 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[11]" valueReference="10010" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 11 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[12]" valueReference="10011" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 12 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[13]" valueReference="10012" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 13 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[14]" valueReference="10013" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 14 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[15]" valueReference="10014" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 15 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[16]" valueReference="10015" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 16 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[17]" valueReference="10016" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 17 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[18]" valueReference="10017" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 18 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[19]" valueReference="10018" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 19 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[20]" valueReference="10019" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 20 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[21]" valueReference="10020" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 21 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[22]" valueReference="10021" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 22 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[23]" valueReference="10022" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 23 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[24]" valueReference="10023" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 24 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[25]" valueReference="10024" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 25 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[26]" valueReference="10025" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 26 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[27]" valueReference="10026" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 27 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[28]" valueReference="10027" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 28 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[29]" valueReference="10028" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 29 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[30]" valueReference="10029" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 30 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[31]" valueReference="10030" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 31 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[32]" valueReference="10031" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 32 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[33]" valueReference="10032" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 33 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[34]" valueReference="10033" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 34 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[35]" valueReference="10034" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 35 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[36]" valueReference="10035" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 36 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[37]" valueReference="10036" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 37 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[38]" valueReference="10037" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 38 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[39]" valueReference="10038" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 39 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[40]" valueReference="10039" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 40 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[41]" valueReference="10040" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 41 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[42]" valueReference="10041" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 42 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[43]" valueReference="10042" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 43 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[44]" valueReference="10043" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 44 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[45]" valueReference="10044" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 45 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[46]" valueReference="10045" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 46 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[47]" valueReference="10046" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 47 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[48]" valueReference="10047" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 48 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[49]" valueReference="10048" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 49 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[50]" valueReference="10049" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 50 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[51]" valueReference="10050" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 51 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[52]" valueReference="10051" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 52 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[53]" valueReference="10052" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 53 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[54]" valueReference="10053" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 54 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[55]" valueReference="10054" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 55 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[56]" valueReference="10055" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 56 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[57]" valueReference="10056" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 57 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[58]" valueReference="10057" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 58 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[59]" valueReference="10058" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 59 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[60]" valueReference="10059" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 60 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[61]" valueReference="10060" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 61 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[62]" valueReference="10061" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 62 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[63]" valueReference="10062" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 63 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[64]" valueReference="10063" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 64 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[65]" valueReference="10064" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 65 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[66]" valueReference="10065" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 66 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[67]" valueReference="10066" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 67 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[68]" valueReference="10067" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 68 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[69]" valueReference="10068" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 69 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[70]" valueReference="10069" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 70 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[71]" valueReference="10070" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 71 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[72]" valueReference="10071" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 72 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[73]" valueReference="10072" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 73 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.q[74]" valueReference="10073" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 74 of the left fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[1]" valueReference="11000" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 1 of the left fold (a state, and der(left.q[1]))."><Real unit="m/s" derivative="80"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[2]" valueReference="11001" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 2 of the left fold (a state, and der(left.q[2]))."><Real unit="m/s" derivative="81"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[3]" valueReference="11002" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 3 of the left fold (a state, and der(left.q[3]))."><Real unit="m/s" derivative="82"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[4]" valueReference="11003" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 4 of the left fold (a state, and der(left.q[4]))."><Real unit="m/s" derivative="83"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[5]" valueReference="11004" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 5 of the left fold (a state, and der(left.q[5]))."><Real unit="m/s" derivative="84"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[6]" valueReference="11005" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 6 of the left fold (a state, and der(left.q[6]))."><Real unit="m/s" derivative="85"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[7]" valueReference="11006" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 7 of the left fold (a state, and der(left.q[7]))."><Real unit="m/s" derivative="86"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[8]" valueReference="11007" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 8 of the left fold (a state, and der(left.q[8]))."><Real unit="m/s" derivative="87"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[9]" valueReference="11008" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 9 of the left fold (a state, and der(left.q[9]))."><Real unit="m/s" derivative="88"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[10]" valueReference="11009" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 10 of the left fold (a state, and der(left.q[10]))."><Real unit="m/s" derivative="89"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[11]" valueReference="11010" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 11 of the left fold (a state, and der(left.q[11]))."><Real unit="m/s" derivative="90"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[12]" valueReference="11011" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 12 of the left fold (a state, and der(left.q[12]))."><Real unit="m/s" derivative="91"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[13]" valueReference="11012" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 13 of the left fold (a state, and der(left.q[13]))."><Real unit="m/s" derivative="92"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[14]" valueReference="11013" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 14 of the left fold (a state, and der(left.q[14]))."><Real unit="m/s" derivative="93"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[15]" valueReference="11014" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 15 of the left fold (a state, and der(left.q[15]))."><Real unit="m/s" derivative="94"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[16]" valueReference="11015" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 16 of the left fold (a state, and der(left.q[16]))."><Real unit="m/s" derivative="95"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[17]" valueReference="11016" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 17 of the left fold (a state, and der(left.q[17]))."><Real unit="m/s" derivative="96"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[18]" valueReference="11017" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 18 of the left fold (a state, and der(left.q[18]))."><Real unit="m/s" derivative="97"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[19]" valueReference="11018" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 19 of the left fold (a state, and der(left.q[19]))."><Real unit="m/s" derivative="98"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[20]" valueReference="11019" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 20 of the left fold (a state, and der(left.q[20]))."><Real unit="m/s" derivative="99"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[21]" valueReference="11020" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 21 of the left fold (a state, and der(left.q[21]))."><Real unit="m/s" derivative="100"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[22]" valueReference="11021" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 22 of the left fold (a state, and der(left.q[22]))."><Real unit="m/s" derivative="101"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[23]" valueReference="11022" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 23 of the left fold (a state, and der(left.q[23]))."><Real unit="m/s" derivative="102"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[24]" valueReference="11023" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 24 of the left fold (a state, and der(left.q[24]))."><Real unit="m/s" derivative="103"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[25]" valueReference="11024" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 25 of the left fold (a state, and der(left.q[25]))."><Real unit="m/s" derivative="104"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[26]" valueReference="11025" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 26 of the left fold (a state, and der(left.q[26]))."><Real unit="m/s" derivative="105"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[27]" valueReference="11026" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 27 of the left fold (a state, and der(left.q[27]))."><Real unit="m/s" derivative="106"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[28]" valueReference="11027" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 28 of the left fold (a state, and der(left.q[28]))."><Real unit="m/s" derivative="107"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[29]" valueReference="11028" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 29 of the left fold (a state, and der(left.q[29]))."><Real unit="m/s" derivative="108"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[30]" valueReference="11029" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 30 of the left fold (a state, and der(left.q[30]))."><Real unit="m/s" derivative="109"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[31]" valueReference="11030" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 31 of the left fold (a state, and der(left.q[31]))."><Real unit="m/s" derivative="110"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[32]" valueReference="11031" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 32 of the left fold (a state, and der(left.q[32]))."><Real unit="m/s" derivative="111"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[33]" valueReference="11032" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 33 of the left fold (a state, and der(left.q[33]))."><Real unit="m/s" derivative="112"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[34]" valueReference="11033" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 34 of the left fold (a state, and der(left.q[34]))."><Real unit="m/s" derivative="113"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[35]" valueReference="11034" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 35 of the left fold (a state, and der(left.q[35]))."><Real unit="m/s" derivative="114"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[36]" valueReference="11035" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 36 of the left fold (a state, and der(left.q[36]))."><Real unit="m/s" derivative="115"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[37]" valueReference="11036" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 37 of the left fold (a state, and der(left.q[37]))."><Real unit="m/s" derivative="116"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[38]" valueReference="11037" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 38 of the left fold (a state, and der(left.q[38]))."><Real unit="m/s" derivative="117"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[39]" valueReference="11038" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 39 of the left fold (a state, and der(left.q[39]))."><Real unit="m/s" derivative="118"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[40]" valueReference="11039" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 40 of the left fold (a state, and der(left.q[40]))."><Real unit="m/s" derivative="119"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[41]" valueReference="11040" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 41 of the left fold (a state, and der(left.q[41]))."><Real unit="m/s" derivative="120"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[42]" valueReference="11041" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 42 of the left fold (a state, and der(left.q[42]))."><Real unit="m/s" derivative="121"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[43]" valueReference="11042" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 43 of the left fold (a state, and der(left.q[43]))."><Real unit="m/s" derivative="122"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[44]" valueReference="11043" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 44 of the left fold (a state, and der(left.q[44]))."><Real unit="m/s" derivative="123"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[45]" valueReference="11044" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 45 of the left fold (a state, and der(left.q[45]))."><Real unit="m/s" derivative="124"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[46]" valueReference="11045" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 46 of the left fold (a state, and der(left.q[46]))."><Real unit="m/s" derivative="125"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[47]" valueReference="11046" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 47 of the left fold (a state, and der(left.q[47]))."><Real unit="m/s" derivative="126"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[48]" valueReference="11047" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 48 of the left fold (a state, and der(left.q[48]))."><Real unit="m/s" derivative="127"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[49]" valueReference="11048" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 49 of the left fold (a state, and der(left.q[49]))."><Real unit="m/s" derivative="128"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[50]" valueReference="11049" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 50 of the left fold (a state, and der(left.q[50]))."><Real unit="m/s" derivative="129"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[51]" valueReference="11050" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 51 of the left fold (a state, and der(left.q[51]))."><Real unit="m/s" derivative="130"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[52]" valueReference="11051" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 52 of the left fold (a state, and der(left.q[52]))."><Real unit="m/s" derivative="131"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[53]" valueReference="11052" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 53 of the left fold (a state, and der(left.q[53]))."><Real unit="m/s" derivative="132"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[54]" valueReference="11053" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 54 of the left fold (a state, and der(left.q[54]))."><Real unit="m/s" derivative="133"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[55]" valueReference="11054" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 55 of the left fold (a state, and der(left.q[55]))."><Real unit="m/s" derivative="134"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[56]" valueReference="11055" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 56 of the left fold (a state, and der(left.q[56]))."><Real unit="m/s" derivative="135"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[57]" valueReference="11056" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 57 of the left fold (a state, and der(left.q[57]))."><Real unit="m/s" derivative="136"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[58]" valueReference="11057" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 58 of the left fold (a state, and der(left.q[58]))."><Real unit="m/s" derivative="137"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[59]" valueReference="11058" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 59 of the left fold (a state, and der(left.q[59]))."><Real unit="m/s" derivative="138"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[60]" valueReference="11059" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 60 of the left fold (a state, and der(left.q[60]))."><Real unit="m/s" derivative="139"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[61]" valueReference="11060" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 61 of the left fold (a state, and der(left.q[61]))."><Real unit="m/s" derivative="140"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[62]" valueReference="11061" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 62 of the left fold (a state, and der(left.q[62]))."><Real unit="m/s" derivative="141"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[63]" valueReference="11062" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 63 of the left fold (a state, and der(left.q[63]))."><Real unit="m/s" derivative="142"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[64]" valueReference="11063" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 64 of the left fold (a state, and der(left.q[64]))."><Real unit="m/s" derivative="143"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[65]" valueReference="11064" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 65 of the left fold (a state, and der(left.q[65]))."><Real unit="m/s" derivative="144"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[66]" valueReference="11065" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 66 of the left fold (a state, and der(left.q[66]))."><Real unit="m/s" derivative="145"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[67]" valueReference="11066" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 67 of the left fold (a state, and der(left.q[67]))."><Real unit="m/s" derivative="146"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[68]" valueReference="11067" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 68 of the left fold (a state, and der(left.q[68]))."><Real unit="m/s" derivative="147"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[69]" valueReference="11068" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 69 of the left fold (a state, and der(left.q[69]))."><Real unit="m/s" derivative="148"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[70]" valueReference="11069" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 70 of the left fold (a state, and der(left.q[70]))."><Real unit="m/s" derivative="149"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[71]" valueReference="11070" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 71 of the left fold (a state, and der(left.q[71]))."><Real unit="m/s" derivative="150"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[72]" valueReference="11071" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 72 of the left fold (a state, and der(left.q[72]))."><Real unit="m/s" derivative="151"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[73]" valueReference="11072" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 73 of the left fold (a state, and der(left.q[73]))."><Real unit="m/s" derivative="152"/></ScalarVariable>
+    <ScalarVariable name="left.qdot[74]" valueReference="11073" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 74 of the left fold (a state, and der(left.q[74]))."><Real unit="m/s" derivative="153"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[1])" valueReference="12000" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 1 of the left fold."><Real unit="m/s2" derivative="154"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[2])" valueReference="12001" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 2 of the left fold."><Real unit="m/s2" derivative="155"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[3])" valueReference="12002" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 3 of the left fold."><Real unit="m/s2" derivative="156"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[4])" valueReference="12003" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 4 of the left fold."><Real unit="m/s2" derivative="157"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[5])" valueReference="12004" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 5 of the left fold."><Real unit="m/s2" derivative="158"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[6])" valueReference="12005" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 6 of the left fold."><Real unit="m/s2" derivative="159"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[7])" valueReference="12006" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 7 of the left fold."><Real unit="m/s2" derivative="160"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[8])" valueReference="12007" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 8 of the left fold."><Real unit="m/s2" derivative="161"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[9])" valueReference="12008" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 9 of the left fold."><Real unit="m/s2" derivative="162"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[10])" valueReference="12009" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 10 of the left fold."><Real unit="m/s2" derivative="163"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[11])" valueReference="12010" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 11 of the left fold."><Real unit="m/s2" derivative="164"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[12])" valueReference="12011" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 12 of the left fold."><Real unit="m/s2" derivative="165"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[13])" valueReference="12012" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 13 of the left fold."><Real unit="m/s2" derivative="166"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[14])" valueReference="12013" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 14 of the left fold."><Real unit="m/s2" derivative="167"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[15])" valueReference="12014" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 15 of the left fold."><Real unit="m/s2" derivative="168"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[16])" valueReference="12015" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 16 of the left fold."><Real unit="m/s2" derivative="169"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[17])" valueReference="12016" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 17 of the left fold."><Real unit="m/s2" derivative="170"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[18])" valueReference="12017" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 18 of the left fold."><Real unit="m/s2" derivative="171"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[19])" valueReference="12018" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 19 of the left fold."><Real unit="m/s2" derivative="172"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[20])" valueReference="12019" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 20 of the left fold."><Real unit="m/s2" derivative="173"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[21])" valueReference="12020" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 21 of the left fold."><Real unit="m/s2" derivative="174"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[22])" valueReference="12021" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 22 of the left fold."><Real unit="m/s2" derivative="175"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[23])" valueReference="12022" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 23 of the left fold."><Real unit="m/s2" derivative="176"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[24])" valueReference="12023" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 24 of the left fold."><Real unit="m/s2" derivative="177"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[25])" valueReference="12024" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 25 of the left fold."><Real unit="m/s2" derivative="178"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[26])" valueReference="12025" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 26 of the left fold."><Real unit="m/s2" derivative="179"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[27])" valueReference="12026" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 27 of the left fold."><Real unit="m/s2" derivative="180"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[28])" valueReference="12027" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 28 of the left fold."><Real unit="m/s2" derivative="181"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[29])" valueReference="12028" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 29 of the left fold."><Real unit="m/s2" derivative="182"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[30])" valueReference="12029" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 30 of the left fold."><Real unit="m/s2" derivative="183"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[31])" valueReference="12030" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 31 of the left fold."><Real unit="m/s2" derivative="184"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[32])" valueReference="12031" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 32 of the left fold."><Real unit="m/s2" derivative="185"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[33])" valueReference="12032" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 33 of the left fold."><Real unit="m/s2" derivative="186"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[34])" valueReference="12033" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 34 of the left fold."><Real unit="m/s2" derivative="187"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[35])" valueReference="12034" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 35 of the left fold."><Real unit="m/s2" derivative="188"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[36])" valueReference="12035" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 36 of the left fold."><Real unit="m/s2" derivative="189"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[37])" valueReference="12036" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 37 of the left fold."><Real unit="m/s2" derivative="190"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[38])" valueReference="12037" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 38 of the left fold."><Real unit="m/s2" derivative="191"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[39])" valueReference="12038" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 39 of the left fold."><Real unit="m/s2" derivative="192"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[40])" valueReference="12039" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 40 of the left fold."><Real unit="m/s2" derivative="193"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[41])" valueReference="12040" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 41 of the left fold."><Real unit="m/s2" derivative="194"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[42])" valueReference="12041" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 42 of the left fold."><Real unit="m/s2" derivative="195"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[43])" valueReference="12042" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 43 of the left fold."><Real unit="m/s2" derivative="196"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[44])" valueReference="12043" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 44 of the left fold."><Real unit="m/s2" derivative="197"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[45])" valueReference="12044" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 45 of the left fold."><Real unit="m/s2" derivative="198"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[46])" valueReference="12045" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 46 of the left fold."><Real unit="m/s2" derivative="199"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[47])" valueReference="12046" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 47 of the left fold."><Real unit="m/s2" derivative="200"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[48])" valueReference="12047" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 48 of the left fold."><Real unit="m/s2" derivative="201"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[49])" valueReference="12048" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 49 of the left fold."><Real unit="m/s2" derivative="202"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[50])" valueReference="12049" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 50 of the left fold."><Real unit="m/s2" derivative="203"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[51])" valueReference="12050" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 51 of the left fold."><Real unit="m/s2" derivative="204"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[52])" valueReference="12051" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 52 of the left fold."><Real unit="m/s2" derivative="205"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[53])" valueReference="12052" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 53 of the left fold."><Real unit="m/s2" derivative="206"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[54])" valueReference="12053" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 54 of the left fold."><Real unit="m/s2" derivative="207"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[55])" valueReference="12054" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 55 of the left fold."><Real unit="m/s2" derivative="208"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[56])" valueReference="12055" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 56 of the left fold."><Real unit="m/s2" derivative="209"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[57])" valueReference="12056" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 57 of the left fold."><Real unit="m/s2" derivative="210"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[58])" valueReference="12057" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 58 of the left fold."><Real unit="m/s2" derivative="211"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[59])" valueReference="12058" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 59 of the left fold."><Real unit="m/s2" derivative="212"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[60])" valueReference="12059" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 60 of the left fold."><Real unit="m/s2" derivative="213"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[61])" valueReference="12060" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 61 of the left fold."><Real unit="m/s2" derivative="214"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[62])" valueReference="12061" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 62 of the left fold."><Real unit="m/s2" derivative="215"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[63])" valueReference="12062" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 63 of the left fold."><Real unit="m/s2" derivative="216"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[64])" valueReference="12063" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 64 of the left fold."><Real unit="m/s2" derivative="217"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[65])" valueReference="12064" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 65 of the left fold."><Real unit="m/s2" derivative="218"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[66])" valueReference="12065" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 66 of the left fold."><Real unit="m/s2" derivative="219"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[67])" valueReference="12066" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 67 of the left fold."><Real unit="m/s2" derivative="220"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[68])" valueReference="12067" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 68 of the left fold."><Real unit="m/s2" derivative="221"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[69])" valueReference="12068" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 69 of the left fold."><Real unit="m/s2" derivative="222"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[70])" valueReference="12069" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 70 of the left fold."><Real unit="m/s2" derivative="223"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[71])" valueReference="12070" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 71 of the left fold."><Real unit="m/s2" derivative="224"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[72])" valueReference="12071" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 72 of the left fold."><Real unit="m/s2" derivative="225"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[73])" valueReference="12072" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 73 of the left fold."><Real unit="m/s2" derivative="226"/></ScalarVariable>
+    <ScalarVariable name="der(left.qdot[74])" valueReference="12073" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 74 of the left fold."><Real unit="m/s2" derivative="227"/></ScalarVariable>
+    <ScalarVariable name="right.q[1]" valueReference="20000" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 1 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[2]" valueReference="20001" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 2 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[3]" valueReference="20002" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 3 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[4]" valueReference="20003" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 4 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[5]" valueReference="20004" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 5 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[6]" valueReference="20005" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 6 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[7]" valueReference="20006" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 7 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[8]" valueReference="20007" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 8 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[9]" valueReference="20008" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 9 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[10]" valueReference="20009" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 10 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[11]" valueReference="20010" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 11 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[12]" valueReference="20011" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 12 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[13]" valueReference="20012" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 13 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[14]" valueReference="20013" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 14 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[15]" valueReference="20014" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 15 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[16]" valueReference="20015" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 16 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[17]" valueReference="20016" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 17 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[18]" valueReference="20017" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 18 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[19]" valueReference="20018" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 19 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[20]" valueReference="20019" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 20 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[21]" valueReference="20020" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 21 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[22]" valueReference="20021" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 22 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[23]" valueReference="20022" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 23 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[24]" valueReference="20023" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 24 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[25]" valueReference="20024" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 25 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[26]" valueReference="20025" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 26 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[27]" valueReference="20026" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 27 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[28]" valueReference="20027" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 28 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[29]" valueReference="20028" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 29 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[30]" valueReference="20029" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 30 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[31]" valueReference="20030" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 31 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[32]" valueReference="20031" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 32 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[33]" valueReference="20032" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 33 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[34]" valueReference="20033" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 34 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[35]" valueReference="20034" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 35 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[36]" valueReference="20035" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 36 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[37]" valueReference="20036" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 37 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[38]" valueReference="20037" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 38 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[39]" valueReference="20038" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 39 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[40]" valueReference="20039" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 40 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[41]" valueReference="20040" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 41 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[42]" valueReference="20041" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 42 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[43]" valueReference="20042" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 43 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[44]" valueReference="20043" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 44 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[45]" valueReference="20044" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 45 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[46]" valueReference="20045" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 46 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[47]" valueReference="20046" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 47 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[48]" valueReference="20047" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 48 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[49]" valueReference="20048" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 49 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[50]" valueReference="20049" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 50 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[51]" valueReference="20050" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 51 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[52]" valueReference="20051" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 52 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[53]" valueReference="20052" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 53 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[54]" valueReference="20053" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 54 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[55]" valueReference="20054" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 55 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[56]" valueReference="20055" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 56 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[57]" valueReference="20056" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 57 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[58]" valueReference="20057" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 58 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[59]" valueReference="20058" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 59 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[60]" valueReference="20059" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 60 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[61]" valueReference="20060" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 61 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[62]" valueReference="20061" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 62 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[63]" valueReference="20062" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 63 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[64]" valueReference="20063" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 64 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[65]" valueReference="20064" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 65 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[66]" valueReference="20065" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 66 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[67]" valueReference="20066" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 67 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[68]" valueReference="20067" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 68 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[69]" valueReference="20068" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 69 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[70]" valueReference="20069" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 70 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[71]" valueReference="20070" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 71 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[72]" valueReference="20071" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 72 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[73]" valueReference="20072" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 73 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.q[74]" valueReference="20073" causality="local" variability="continuous" initial="calculated" description="Reduced coordinate 74 of the right fold (Model Exchange state), as the largest medial displacement of its basis vector."><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[1]" valueReference="21000" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 1 of the right fold (a state, and der(right.q[1]))."><Real unit="m/s" derivative="302"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[2]" valueReference="21001" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 2 of the right fold (a state, and der(right.q[2]))."><Real unit="m/s" derivative="303"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[3]" valueReference="21002" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 3 of the right fold (a state, and der(right.q[3]))."><Real unit="m/s" derivative="304"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[4]" valueReference="21003" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 4 of the right fold (a state, and der(right.q[4]))."><Real unit="m/s" derivative="305"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[5]" valueReference="21004" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 5 of the right fold (a state, and der(right.q[5]))."><Real unit="m/s" derivative="306"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[6]" valueReference="21005" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 6 of the right fold (a state, and der(right.q[6]))."><Real unit="m/s" derivative="307"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[7]" valueReference="21006" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 7 of the right fold (a state, and der(right.q[7]))."><Real unit="m/s" derivative="308"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[8]" valueReference="21007" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 8 of the right fold (a state, and der(right.q[8]))."><Real unit="m/s" derivative="309"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[9]" valueReference="21008" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 9 of the right fold (a state, and der(right.q[9]))."><Real unit="m/s" derivative="310"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[10]" valueReference="21009" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 10 of the right fold (a state, and der(right.q[10]))."><Real unit="m/s" derivative="311"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[11]" valueReference="21010" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 11 of the right fold (a state, and der(right.q[11]))."><Real unit="m/s" derivative="312"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[12]" valueReference="21011" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 12 of the right fold (a state, and der(right.q[12]))."><Real unit="m/s" derivative="313"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[13]" valueReference="21012" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 13 of the right fold (a state, and der(right.q[13]))."><Real unit="m/s" derivative="314"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[14]" valueReference="21013" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 14 of the right fold (a state, and der(right.q[14]))."><Real unit="m/s" derivative="315"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[15]" valueReference="21014" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 15 of the right fold (a state, and der(right.q[15]))."><Real unit="m/s" derivative="316"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[16]" valueReference="21015" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 16 of the right fold (a state, and der(right.q[16]))."><Real unit="m/s" derivative="317"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[17]" valueReference="21016" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 17 of the right fold (a state, and der(right.q[17]))."><Real unit="m/s" derivative="318"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[18]" valueReference="21017" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 18 of the right fold (a state, and der(right.q[18]))."><Real unit="m/s" derivative="319"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[19]" valueReference="21018" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 19 of the right fold (a state, and der(right.q[19]))."><Real unit="m/s" derivative="320"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[20]" valueReference="21019" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 20 of the right fold (a state, and der(right.q[20]))."><Real unit="m/s" derivative="321"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[21]" valueReference="21020" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 21 of the right fold (a state, and der(right.q[21]))."><Real unit="m/s" derivative="322"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[22]" valueReference="21021" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 22 of the right fold (a state, and der(right.q[22]))."><Real unit="m/s" derivative="323"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[23]" valueReference="21022" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 23 of the right fold (a state, and der(right.q[23]))."><Real unit="m/s" derivative="324"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[24]" valueReference="21023" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 24 of the right fold (a state, and der(right.q[24]))."><Real unit="m/s" derivative="325"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[25]" valueReference="21024" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 25 of the right fold (a state, and der(right.q[25]))."><Real unit="m/s" derivative="326"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[26]" valueReference="21025" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 26 of the right fold (a state, and der(right.q[26]))."><Real unit="m/s" derivative="327"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[27]" valueReference="21026" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 27 of the right fold (a state, and der(right.q[27]))."><Real unit="m/s" derivative="328"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[28]" valueReference="21027" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 28 of the right fold (a state, and der(right.q[28]))."><Real unit="m/s" derivative="329"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[29]" valueReference="21028" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 29 of the right fold (a state, and der(right.q[29]))."><Real unit="m/s" derivative="330"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[30]" valueReference="21029" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 30 of the right fold (a state, and der(right.q[30]))."><Real unit="m/s" derivative="331"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[31]" valueReference="21030" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 31 of the right fold (a state, and der(right.q[31]))."><Real unit="m/s" derivative="332"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[32]" valueReference="21031" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 32 of the right fold (a state, and der(right.q[32]))."><Real unit="m/s" derivative="333"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[33]" valueReference="21032" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 33 of the right fold (a state, and der(right.q[33]))."><Real unit="m/s" derivative="334"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[34]" valueReference="21033" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 34 of the right fold (a state, and der(right.q[34]))."><Real unit="m/s" derivative="335"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[35]" valueReference="21034" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 35 of the right fold (a state, and der(right.q[35]))."><Real unit="m/s" derivative="336"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[36]" valueReference="21035" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 36 of the right fold (a state, and der(right.q[36]))."><Real unit="m/s" derivative="337"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[37]" valueReference="21036" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 37 of the right fold (a state, and der(right.q[37]))."><Real unit="m/s" derivative="338"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[38]" valueReference="21037" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 38 of the right fold (a state, and der(right.q[38]))."><Real unit="m/s" derivative="339"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[39]" valueReference="21038" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 39 of the right fold (a state, and der(right.q[39]))."><Real unit="m/s" derivative="340"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[40]" valueReference="21039" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 40 of the right fold (a state, and der(right.q[40]))."><Real unit="m/s" derivative="341"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[41]" valueReference="21040" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 41 of the right fold (a state, and der(right.q[41]))."><Real unit="m/s" derivative="342"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[42]" valueReference="21041" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 42 of the right fold (a state, and der(right.q[42]))."><Real unit="m/s" derivative="343"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[43]" valueReference="21042" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 43 of the right fold (a state, and der(right.q[43]))."><Real unit="m/s" derivative="344"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[44]" valueReference="21043" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 44 of the right fold (a state, and der(right.q[44]))."><Real unit="m/s" derivative="345"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[45]" valueReference="21044" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 45 of the right fold (a state, and der(right.q[45]))."><Real unit="m/s" derivative="346"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[46]" valueReference="21045" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 46 of the right fold (a state, and der(right.q[46]))."><Real unit="m/s" derivative="347"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[47]" valueReference="21046" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 47 of the right fold (a state, and der(right.q[47]))."><Real unit="m/s" derivative="348"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[48]" valueReference="21047" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 48 of the right fold (a state, and der(right.q[48]))."><Real unit="m/s" derivative="349"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[49]" valueReference="21048" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 49 of the right fold (a state, and der(right.q[49]))."><Real unit="m/s" derivative="350"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[50]" valueReference="21049" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 50 of the right fold (a state, and der(right.q[50]))."><Real unit="m/s" derivative="351"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[51]" valueReference="21050" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 51 of the right fold (a state, and der(right.q[51]))."><Real unit="m/s" derivative="352"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[52]" valueReference="21051" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 52 of the right fold (a state, and der(right.q[52]))."><Real unit="m/s" derivative="353"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[53]" valueReference="21052" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 53 of the right fold (a state, and der(right.q[53]))."><Real unit="m/s" derivative="354"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[54]" valueReference="21053" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 54 of the right fold (a state, and der(right.q[54]))."><Real unit="m/s" derivative="355"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[55]" valueReference="21054" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 55 of the right fold (a state, and der(right.q[55]))."><Real unit="m/s" derivative="356"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[56]" valueReference="21055" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 56 of the right fold (a state, and der(right.q[56]))."><Real unit="m/s" derivative="357"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[57]" valueReference="21056" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 57 of the right fold (a state, and der(right.q[57]))."><Real unit="m/s" derivative="358"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[58]" valueReference="21057" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 58 of the right fold (a state, and der(right.q[58]))."><Real unit="m/s" derivative="359"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[59]" valueReference="21058" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 59 of the right fold (a state, and der(right.q[59]))."><Real unit="m/s" derivative="360"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[60]" valueReference="21059" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 60 of the right fold (a state, and der(right.q[60]))."><Real unit="m/s" derivative="361"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[61]" valueReference="21060" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 61 of the right fold (a state, and der(right.q[61]))."><Real unit="m/s" derivative="362"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[62]" valueReference="21061" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 62 of the right fold (a state, and der(right.q[62]))."><Real unit="m/s" derivative="363"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[63]" valueReference="21062" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 63 of the right fold (a state, and der(right.q[63]))."><Real unit="m/s" derivative="364"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[64]" valueReference="21063" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 64 of the right fold (a state, and der(right.q[64]))."><Real unit="m/s" derivative="365"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[65]" valueReference="21064" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 65 of the right fold (a state, and der(right.q[65]))."><Real unit="m/s" derivative="366"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[66]" valueReference="21065" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 66 of the right fold (a state, and der(right.q[66]))."><Real unit="m/s" derivative="367"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[67]" valueReference="21066" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 67 of the right fold (a state, and der(right.q[67]))."><Real unit="m/s" derivative="368"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[68]" valueReference="21067" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 68 of the right fold (a state, and der(right.q[68]))."><Real unit="m/s" derivative="369"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[69]" valueReference="21068" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 69 of the right fold (a state, and der(right.q[69]))."><Real unit="m/s" derivative="370"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[70]" valueReference="21069" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 70 of the right fold (a state, and der(right.q[70]))."><Real unit="m/s" derivative="371"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[71]" valueReference="21070" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 71 of the right fold (a state, and der(right.q[71]))."><Real unit="m/s" derivative="372"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[72]" valueReference="21071" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 72 of the right fold (a state, and der(right.q[72]))."><Real unit="m/s" derivative="373"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[73]" valueReference="21072" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 73 of the right fold (a state, and der(right.q[73]))."><Real unit="m/s" derivative="374"/></ScalarVariable>
+    <ScalarVariable name="right.qdot[74]" valueReference="21073" causality="local" variability="continuous" initial="calculated" description="Rate of reduced coordinate 74 of the right fold (a state, and der(right.q[74]))."><Real unit="m/s" derivative="375"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[1])" valueReference="22000" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 1 of the right fold."><Real unit="m/s2" derivative="376"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[2])" valueReference="22001" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 2 of the right fold."><Real unit="m/s2" derivative="377"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[3])" valueReference="22002" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 3 of the right fold."><Real unit="m/s2" derivative="378"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[4])" valueReference="22003" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 4 of the right fold."><Real unit="m/s2" derivative="379"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[5])" valueReference="22004" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 5 of the right fold."><Real unit="m/s2" derivative="380"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[6])" valueReference="22005" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 6 of the right fold."><Real unit="m/s2" derivative="381"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[7])" valueReference="22006" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 7 of the right fold."><Real unit="m/s2" derivative="382"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[8])" valueReference="22007" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 8 of the right fold."><Real unit="m/s2" derivative="383"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[9])" valueReference="22008" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 9 of the right fold."><Real unit="m/s2" derivative="384"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[10])" valueReference="22009" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 10 of the right fold."><Real unit="m/s2" derivative="385"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[11])" valueReference="22010" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 11 of the right fold."><Real unit="m/s2" derivative="386"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[12])" valueReference="22011" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 12 of the right fold."><Real unit="m/s2" derivative="387"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[13])" valueReference="22012" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 13 of the right fold."><Real unit="m/s2" derivative="388"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[14])" valueReference="22013" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 14 of the right fold."><Real unit="m/s2" derivative="389"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[15])" valueReference="22014" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 15 of the right fold."><Real unit="m/s2" derivative="390"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[16])" valueReference="22015" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 16 of the right fold."><Real unit="m/s2" derivative="391"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[17])" valueReference="22016" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 17 of the right fold."><Real unit="m/s2" derivative="392"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[18])" valueReference="22017" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 18 of the right fold."><Real unit="m/s2" derivative="393"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[19])" valueReference="22018" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 19 of the right fold."><Real unit="m/s2" derivative="394"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[20])" valueReference="22019" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 20 of the right fold."><Real unit="m/s2" derivative="395"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[21])" valueReference="22020" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 21 of the right fold."><Real unit="m/s2" derivative="396"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[22])" valueReference="22021" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 22 of the right fold."><Real unit="m/s2" derivative="397"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[23])" valueReference="22022" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 23 of the right fold."><Real unit="m/s2" derivative="398"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[24])" valueReference="22023" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 24 of the right fold."><Real unit="m/s2" derivative="399"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[25])" valueReference="22024" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 25 of the right fold."><Real unit="m/s2" derivative="400"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[26])" valueReference="22025" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 26 of the right fold."><Real unit="m/s2" derivative="401"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[27])" valueReference="22026" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 27 of the right fold."><Real unit="m/s2" derivative="402"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[28])" valueReference="22027" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 28 of the right fold."><Real unit="m/s2" derivative="403"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[29])" valueReference="22028" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 29 of the right fold."><Real unit="m/s2" derivative="404"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[30])" valueReference="22029" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 30 of the right fold."><Real unit="m/s2" derivative="405"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[31])" valueReference="22030" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 31 of the right fold."><Real unit="m/s2" derivative="406"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[32])" valueReference="22031" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 32 of the right fold."><Real unit="m/s2" derivative="407"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[33])" valueReference="22032" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 33 of the right fold."><Real unit="m/s2" derivative="408"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[34])" valueReference="22033" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 34 of the right fold."><Real unit="m/s2" derivative="409"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[35])" valueReference="22034" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 35 of the right fold."><Real unit="m/s2" derivative="410"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[36])" valueReference="22035" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 36 of the right fold."><Real unit="m/s2" derivative="411"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[37])" valueReference="22036" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 37 of the right fold."><Real unit="m/s2" derivative="412"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[38])" valueReference="22037" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 38 of the right fold."><Real unit="m/s2" derivative="413"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[39])" valueReference="22038" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 39 of the right fold."><Real unit="m/s2" derivative="414"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[40])" valueReference="22039" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 40 of the right fold."><Real unit="m/s2" derivative="415"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[41])" valueReference="22040" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 41 of the right fold."><Real unit="m/s2" derivative="416"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[42])" valueReference="22041" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 42 of the right fold."><Real unit="m/s2" derivative="417"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[43])" valueReference="22042" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 43 of the right fold."><Real unit="m/s2" derivative="418"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[44])" valueReference="22043" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 44 of the right fold."><Real unit="m/s2" derivative="419"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[45])" valueReference="22044" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 45 of the right fold."><Real unit="m/s2" derivative="420"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[46])" valueReference="22045" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 46 of the right fold."><Real unit="m/s2" derivative="421"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[47])" valueReference="22046" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 47 of the right fold."><Real unit="m/s2" derivative="422"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[48])" valueReference="22047" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 48 of the right fold."><Real unit="m/s2" derivative="423"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[49])" valueReference="22048" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 49 of the right fold."><Real unit="m/s2" derivative="424"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[50])" valueReference="22049" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 50 of the right fold."><Real unit="m/s2" derivative="425"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[51])" valueReference="22050" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 51 of the right fold."><Real unit="m/s2" derivative="426"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[52])" valueReference="22051" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 52 of the right fold."><Real unit="m/s2" derivative="427"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[53])" valueReference="22052" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 53 of the right fold."><Real unit="m/s2" derivative="428"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[54])" valueReference="22053" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 54 of the right fold."><Real unit="m/s2" derivative="429"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[55])" valueReference="22054" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 55 of the right fold."><Real unit="m/s2" derivative="430"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[56])" valueReference="22055" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 56 of the right fold."><Real unit="m/s2" derivative="431"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[57])" valueReference="22056" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 57 of the right fold."><Real unit="m/s2" derivative="432"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[58])" valueReference="22057" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 58 of the right fold."><Real unit="m/s2" derivative="433"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[59])" valueReference="22058" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 59 of the right fold."><Real unit="m/s2" derivative="434"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[60])" valueReference="22059" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 60 of the right fold."><Real unit="m/s2" derivative="435"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[61])" valueReference="22060" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 61 of the right fold."><Real unit="m/s2" derivative="436"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[62])" valueReference="22061" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 62 of the right fold."><Real unit="m/s2" derivative="437"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[63])" valueReference="22062" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 63 of the right fold."><Real unit="m/s2" derivative="438"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[64])" valueReference="22063" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 64 of the right fold."><Real unit="m/s2" derivative="439"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[65])" valueReference="22064" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 65 of the right fold."><Real unit="m/s2" derivative="440"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[66])" valueReference="22065" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 66 of the right fold."><Real unit="m/s2" derivative="441"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[67])" valueReference="22066" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 67 of the right fold."><Real unit="m/s2" derivative="442"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[68])" valueReference="22067" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 68 of the right fold."><Real unit="m/s2" derivative="443"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[69])" valueReference="22068" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 69 of the right fold."><Real unit="m/s2" derivative="444"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[70])" valueReference="22069" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 70 of the right fold."><Real unit="m/s2" derivative="445"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[71])" valueReference="22070" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 71 of the right fold."><Real unit="m/s2" derivative="446"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[72])" valueReference="22071" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 72 of the right fold."><Real unit="m/s2" derivative="447"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[73])" valueReference="22072" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 73 of the right fold."><Real unit="m/s2" derivative="448"/></ScalarVariable>
+    <ScalarVariable name="der(right.qdot[74])" valueReference="22073" causality="local" variability="continuous" initial="calculated" description="Acceleration of reduced coordinate 74 of the right fold."><Real unit="m/s2" derivative="449"/></ScalarVariable>
+    <!-- me-states: end -->
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -200,6 +648,304 @@
       <Unknown index="18"/>
       <Unknown index="19"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>
       <Unknown index="6"/>
@@ -216,6 +962,450 @@
       <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

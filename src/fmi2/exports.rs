@@ -211,9 +211,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             if instance_name.is_null() {
                 return fail("instanceName is NULL".into());
             }
-            if fmu_type != FMI2_CO_SIMULATION {
+            if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
                 return fail(format!(
-                    "fmuType = {fmu_type}: only Co-Simulation (1) is supported"
+                    "fmuType = {fmu_type}: expected Model Exchange (0) or Co-Simulation (1)"
                 ));
             }
             let models = registry();
@@ -244,8 +244,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
                     }
                 },
             };
-            let sim = (model.make)(resources);
-            Box::into_raw(Box::new(Instance::new(name, model.guid, logger, sim))) as fmi2Component
+            let mut sim = (model.make)(resources);
+            let me = fmu_type == FMI2_MODEL_EXCHANGE;
+            if me {
+                if let Err(m) = sim.use_model_exchange() {
+                    return fail(format!("{} as Model Exchange: {m}", model.model_name));
+                }
+            }
+            let mut inst = Instance::new(name, model.guid, logger, sim);
+            inst.model_exchange = me;
+            Box::into_raw(Box::new(inst)) as fmi2Component
         });
         result.unwrap_or(std::ptr::null_mut())
     }
@@ -605,28 +613,160 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 
 // -------------------------------------------------------- model exchange ---
 
-macro_rules! model_exchange_unsupported {
-    ($($name:ident($($arg:ident: $ty:ty),*);)*) => {$(
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
-            $(let _ = $arg;)*
-            // SAFETY: guard rejects a NULL instance; the other arguments are not read.
-            unsafe { guard(c, Call::ModelExchange, stringify!($name), |_| unsupported("Model Exchange")) }
-        }
-    )*};
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; no other argument.
+    unsafe {
+        guard(c, Call::EnterEventMode, "fmi2EnterEventMode", |inst| {
+            inst.enter_event_mode()
+        })
+    }
 }
 
-model_exchange_unsupported! {
-    fmi2EnterEventMode();
-    fmi2NewDiscreteStates(info: *mut fmi2EventInfo);
-    fmi2EnterContinuousTimeMode();
-    fmi2CompletedIntegratorStep(no_set_prior: fmi2Boolean, enter_event: *mut fmi2Boolean, terminate: *mut fmi2Boolean);
-    fmi2SetTime(time: fmi2Real);
-    fmi2SetContinuousStates(x: *const fmi2Real, nx: size_t);
-    fmi2GetDerivatives(dx: *mut fmi2Real, nx: size_t);
-    fmi2GetEventIndicators(z: *mut fmi2Real, nz: size_t);
-    fmi2GetContinuousStates(x: *mut fmi2Real, nx: size_t);
-    fmi2GetNominalsOfContinuousStates(x: *mut fmi2Real, nx: size_t);
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `info` is checked for NULL and points to the importer's fmi2EventInfo.
+    unsafe {
+        guard(
+            c,
+            Call::NewDiscreteStates,
+            "fmi2NewDiscreteStates",
+            |inst| {
+                let info = info.as_mut().ok_or("fmi2EventInfo pointer is NULL")?;
+                inst.new_discrete_states(info)
+            },
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; no other argument.
+    unsafe {
+        guard(
+            c,
+            Call::EnterContinuousTimeMode,
+            "fmi2EnterContinuousTimeMode",
+            |inst| inst.enter_continuous_time_mode(),
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; the two output pointers are checked for NULL.
+    unsafe {
+        guard(
+            c,
+            Call::CompletedIntegratorStep,
+            "fmi2CompletedIntegratorStep",
+            |_| {
+                let enter = enter_event
+                    .as_mut()
+                    .ok_or("enterEventMode pointer is NULL")?;
+                let stop = terminate
+                    .as_mut()
+                    .ok_or("terminateSimulation pointer is NULL")?;
+                // No state events and nothing to stop for: the host just goes on.
+                *enter = FMI2_FALSE;
+                *stop = FMI2_FALSE;
+                Ok(Status::Ok)
+            },
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `time` is a value.
+    unsafe { guard(c, Call::SetTime, "fmi2SetTime", |inst| inst.set_time(time)) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `slice` rejects a NULL array with nx > 0.
+    unsafe {
+        guard(
+            c,
+            Call::SetContinuousStates,
+            "fmi2SetContinuousStates",
+            |inst| inst.set_continuous_states(slice(x, nx, "x")?),
+        )
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    dx: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `slice_mut` rejects a NULL array with nx > 0.
+    unsafe {
+        guard(c, Call::GetContinuous, "fmi2GetDerivatives", |inst| {
+            inst.derivatives(slice_mut(dx, nx, "derivatives")?)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    _z: *mut fmi2Real,
+    nz: size_t,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `_z` is not read (the model has no event indicators).
+    unsafe {
+        guard(c, Call::GetContinuous, "fmi2GetEventIndicators", |_| {
+            if nz != 0 {
+                return Err(format!("ni = {nz}; this FMU has no event indicators").into());
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `slice_mut` rejects a NULL array with nx > 0.
+    unsafe {
+        guard(c, Call::GetContinuous, "fmi2GetContinuousStates", |inst| {
+            inst.continuous_states(slice_mut(x, nx, "x")?)
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: size_t,
+) -> fmi2Status {
+    // SAFETY: guard rejects a NULL instance; `slice_mut` rejects a NULL array with nx > 0.
+    unsafe {
+        guard(
+            c,
+            Call::GetContinuous,
+            "fmi2GetNominalsOfContinuousStates",
+            |inst| inst.nominals(slice_mut(x, nx, "x_nominal")?),
+        )
+    }
 }
 
 // ---------------------------------------------------------- co-simulation ---

@@ -45,6 +45,8 @@ pub struct Instance {
     pub name: String,
     /// The GUID of the FMU this instance is (serialized states carry it).
     guid: &'static str,
+    /// Model Exchange (the host integrates) rather than Co-Simulation.
+    pub model_exchange: bool,
     pub logger: Logger,
     pub state: State,
     sim: Box<dyn FmuModel>,
@@ -67,6 +69,7 @@ impl Instance {
         Self {
             name: name.to_string(),
             guid,
+            model_exchange: false,
             logger,
             state: State::Instantiated,
             sim,
@@ -112,8 +115,59 @@ impl Instance {
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         let line = self.sim.initialize()?;
+        if self.model_exchange {
+            self.sim.check_model_exchange()?;
+            self.state = State::EventMode;
+        } else {
+            self.state = State::StepComplete;
+        }
         self.logger.call(|| line.clone());
-        self.state = State::StepComplete;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.state = State::EventMode;
+        Ok(Status::Ok)
+    }
+
+    /// The model has no discrete states or time events: one event iteration ends at once.
+    pub fn new_discrete_states(&mut self, info: &mut super::types::fmi2EventInfo) -> CallResult {
+        info.new_discrete_states_needed = 0;
+        info.terminate_simulation = 0;
+        info.nominals_of_continuous_states_changed = 0;
+        info.values_of_continuous_states_changed = 0;
+        info.next_event_time_defined = 0;
+        info.next_event_time = 0.0;
+        Ok(Status::Ok)
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.state = State::ContinuousTimeMode;
+        Ok(Status::Ok)
+    }
+
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        self.sim.set_time(t)?;
+        Ok(Status::Ok)
+    }
+
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        self.sim.continuous_states(x)?;
+        Ok(Status::Ok)
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        self.sim.set_continuous_states(x)?;
+        Ok(Status::Ok)
+    }
+
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        self.sim.derivatives(dx)?;
+        Ok(Status::Ok)
+    }
+
+    pub fn nominals(&mut self, x: &mut [f64]) -> CallResult {
+        self.sim.nominals(x)?;
         Ok(Status::Ok)
     }
 

@@ -53,6 +53,29 @@ pub trait FmuModel {
     /// Everything needed to put the model back where it is (FMU state).
     fn snapshot(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Result<(), String>;
+    /// Model Exchange: the host integrates the model (set before initialization).
+    fn use_model_exchange(&mut self) -> Result<(), String> {
+        Err("this FMU supports Co-Simulation only (modelDescription.xml)".into())
+    }
+    /// Checks, at fmi2ExitInitializationMode, what Model Exchange needs.
+    fn check_model_exchange(&mut self) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
+    fn set_time(&mut self, _t: f64) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
+    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
+    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
+    fn nominals(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Err(ME_ONLY.into())
+    }
     /// A snapshot as bytes (fmi2SerializeFMUstate), for models that can.
     fn snapshot_bytes(&self, _snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
         Err("serializing the FMU state is not supported by this FMU (canSerializeFMUstate)".into())
@@ -62,6 +85,8 @@ pub trait FmuModel {
         Err("serializing the FMU state is not supported by this FMU (canSerializeFMUstate)".into())
     }
 }
+
+const ME_ONLY: &str = "a Model Exchange call on a model without Model Exchange";
 
 /// A model this library can instantiate.
 pub struct Registered {
@@ -149,6 +174,28 @@ impl FmuModel for crate::model::Simulation {
             .downcast_ref::<crate::model::Snapshot>()
             .ok_or("the FMU state is not one of this model's")?;
         crate::model::Simulation::restore(self, s).map_err(|e| e.to_string())
+    }
+    fn use_model_exchange(&mut self) -> Result<(), String> {
+        self.set_model_exchange();
+        Ok(())
+    }
+    fn check_model_exchange(&mut self) -> Result<(), String> {
+        self.check_exchange().map_err(|e| e.to_string())
+    }
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        self.set_exchange_time(t).map_err(|e| e.to_string())
+    }
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        crate::model::Simulation::continuous_states(self, x).map_err(|e| e.to_string())
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        crate::model::Simulation::set_continuous_states(self, x).map_err(|e| e.to_string())
+    }
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        crate::model::Simulation::derivatives(self, dx).map_err(|e| e.to_string())
+    }
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String> {
+        crate::model::Simulation::nominals(self, x).map_err(|e| e.to_string())
     }
     fn snapshot_bytes(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
         let s = snapshot

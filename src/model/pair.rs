@@ -157,6 +157,20 @@ pub struct VocalFoldPair {
     shared: bool,
     /// Wave ports: the impedances of the tubes at the glottis.
     ports: Option<PortImpedances>,
+    /// The geometry predicted at t + Δt whose loads drive the step (only u is used).
+    predicted: PairState,
+}
+
+fn empty_state() -> PairState {
+    let empty = || NewmarkState {
+        u: Vec::new(),
+        v: Vec::new(),
+        a: Vec::new(),
+    };
+    PairState {
+        time: 0.0,
+        folds: [empty(), empty()],
+    }
 }
 
 /// Reads the profile named by the parameter, relative paths from `base`.
@@ -260,6 +274,7 @@ impl VocalFoldPair {
                 z_sub: p.rho_air * p.c_air / p.a_sub,
                 z_supra: p.rho_air * p.c_air / p.a_supra,
             }),
+            predicted: empty_state(),
         })
     }
 
@@ -368,6 +383,15 @@ impl VocalFoldPair {
         {
             *d = a + b;
         }
+    }
+
+    /// The contact force of every medial node pair at the state `s`, from the gaps
+    /// as they are (explicit; Model Exchange, where the host integrates) [N].
+    pub fn contact_forces_at(&mut self, s: &PairState) -> Vec<f64> {
+        self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
+        (0..self.contact.n())
+            .map(|k| self.contact.force(k, self.delta[k]).0)
+            .collect()
     }
 
     /// Keeps `summed_flexibility` = G_L + G_R of the responses `r` for `dt`
@@ -482,7 +506,25 @@ impl VocalFoldPair {
 
     /// One Newmark step of both folds with implicit contact.
     fn step(&mut self, s: &mut PairState, inputs: &Inputs, dt: f64) -> Result<(), ModelError> {
-        self.compute_forces(s, inputs);
+        // The loads of the step to t + Δt come from the geometry predicted at t + Δt
+        // to second order, u* = u + Δt v + Δt²/2 a, not from the geometry at t: the
+        // load lagged by one step made the staggered scheme first order (the mean
+        // flow moved 5 % per halving of Δt); with u* it is second order and its
+        // measures move < 0.2 % from Δt to Δt/8 (README, Verification).
+        let predicted = &mut self.predicted;
+        predicted.time = s.time + dt;
+        for (p, f) in predicted.folds.iter_mut().zip(&s.folds) {
+            p.u.clear();
+            p.u.extend(
+                f.u.iter()
+                    .zip(&f.v)
+                    .zip(&f.a)
+                    .map(|((u, v), a)| u + dt * v + 0.5 * dt * dt * a),
+            );
+        }
+        let predicted = std::mem::replace(&mut self.predicted, empty_state());
+        self.compute_forces(&predicted, inputs);
+        self.predicted = predicted;
         let [left, right] = &s.folds;
         let dt_used = if self.shared {
             let forces: [&[f64]; 2] = [&self.forces[LEFT], &self.forces[RIGHT]];

@@ -11,10 +11,12 @@ use std::path::PathBuf;
 /// Largest |pressure| accepted as an input [Pa] (lung pressures stay below ~10 kPa).
 pub const MAX_ABS_PRESSURE: f64 = 1e5;
 
-struct Run {
-    pair: VocalFoldPair,
-    state: PairState,
-    outputs: Outputs,
+pub(super) struct Run {
+    pub(super) pair: VocalFoldPair,
+    pub(super) state: PairState,
+    pub(super) outputs: Outputs,
+    /// The state or inputs changed since `outputs` were computed (Model Exchange).
+    pub(super) stale: bool,
 }
 
 /// Everything needed to put a simulation back where it was (FMU state).
@@ -33,7 +35,9 @@ pub struct Simulation {
     resource_dir: Option<PathBuf>,
     start_time: f64,
     initialized: bool,
-    run: Option<Run>,
+    pub(super) run: Option<Run>,
+    /// Driven by a host integrator (Model Exchange): the reduced fold, whatever `reduction` says.
+    pub(super) model_exchange: bool,
 }
 
 impl Simulation {
@@ -46,6 +50,7 @@ impl Simulation {
             start_time: 0.0,
             initialized: false,
             run: None,
+            model_exchange: false,
         };
         sim.reset();
         sim
@@ -111,13 +116,14 @@ impl Simulation {
             pair,
             state,
             outputs,
+            stale: false,
         })
     }
 
-    fn build(&mut self) -> Result<&mut Run, ModelError> {
+    pub(super) fn build(&mut self) -> Result<&mut Run, ModelError> {
         if self.run.is_none() {
             self.run = Some(Self::new_run(
-                &self.params,
+                &self.run_params(),
                 &self.inputs,
                 self.start_time,
                 self.resource_dir.as_deref(),
@@ -152,7 +158,27 @@ impl Simulation {
     }
 
     pub fn outputs(&mut self) -> Result<Outputs, ModelError> {
-        Ok(self.build()?.outputs)
+        let inputs = self.inputs;
+        let run = self.build()?;
+        if run.stale {
+            run.outputs = run.pair.outputs(&run.state, &inputs);
+            run.stale = false;
+        }
+        Ok(run.outputs)
+    }
+
+    /// The parameters the pair is built from: the user's, with the reduced fold
+    /// under Model Exchange.
+    fn run_params(&self) -> Parameters {
+        self.with_interface(&self.params)
+    }
+
+    fn with_interface(&self, p: &Parameters) -> Parameters {
+        let mut p = p.clone();
+        if self.model_exchange {
+            p.reduction = 1;
+        }
+        p
     }
 
     fn check_configurable(&self, what: &str) -> Result<(), String> {
@@ -192,6 +218,8 @@ impl Simulation {
                 }
                 if !self.initialized {
                     self.run = None;
+                } else if let Some(run) = &mut self.run {
+                    run.stale = true;
                 }
                 Ok(())
             }
@@ -214,6 +242,9 @@ impl Simulation {
         }
         if let Some(v) = self.params.get_real(r) {
             return Ok(v);
+        }
+        if let Some(v) = self.exchange_real(r) {
+            return v.map_err(|e| e.to_string());
         }
         let o = self.outputs().map_err(|e| e.to_string())?;
         Ok(match r {
@@ -311,7 +342,7 @@ impl Simulation {
                 let mut run = match kept {
                     Some(run) => run,
                     None => Self::new_run(
-                        &snap.params,
+                        &self.with_interface(&snap.params),
                         &snap.inputs,
                         snap.start_time,
                         self.resource_dir.as_deref(),

@@ -52,6 +52,14 @@ def child(seed, n_calls):
     lib.fmi2SetFMUstate.argtypes = [c_vp, c_vp]
     lib.fmi2FreeFMUstate.argtypes = [c_vp, c_vp]
     lib.fmi2GetRealStatus.argtypes = lib.fmi2GetBooleanStatus.argtypes = [c_vp, c_i, c_vp]
+    for name in ['fmi2EnterEventMode', 'fmi2EnterContinuousTimeMode']:
+        getattr(lib, name).argtypes = [c_vp]
+    lib.fmi2SetTime.argtypes = [c_vp, c_d]
+    lib.fmi2NewDiscreteStates.argtypes = [c_vp, c_vp]
+    lib.fmi2CompletedIntegratorStep.argtypes = [c_vp, c_i, c_vp, c_vp]
+    for name in ['fmi2SetContinuousStates', 'fmi2GetDerivatives', 'fmi2GetContinuousStates',
+                 'fmi2GetNominalsOfContinuousStates']:
+        getattr(lib, name).argtypes = [c_vp, c_vp, c_sz]
 
     mds = {n: read_model_description(os.path.join(ROOT, 'modelDescription', f))
            for n, f in [('VocalFold', 'modelDescription.xml'), ('VocalTract', 'VocalTract.xml'), ('Lungs', 'Lungs.xml')]}
@@ -77,7 +85,7 @@ def child(seed, n_calls):
             model = rng.choice(list(mds))
             guid = mds[model].guid.encode() if rng.random() < 0.9 else b'{bad}'
             name = 'Instantiate'
-            h = lib.fmi2Instantiate(b'fuzz' if rng.random() < 0.95 else None, 1 if rng.random() < 0.95 else 0,
+            h = lib.fmi2Instantiate(b'fuzz' if rng.random() < 0.95 else None, 1 if rng.random() < 0.8 else 0,
                                     guid, resource if rng.random() < 0.8 else None,
                                     ctypes.byref(callbacks) if rng.random() < 0.95 else None, 0, rng.random() < 0.5)
             if h:
@@ -167,6 +175,36 @@ def child(seed, n_calls):
                 lib.fmi2FreeFMUstate(owner if rng.random() < 0.9 else target, ctypes.byref(box))
                 if rng.random() < 0.9:
                     states.pop(i)  # sometimes keep it: a freed state is reused later
+            elif r < 0.915:
+                # Model Exchange calls (legal on instances made with fmuType 0, errors elsewhere);
+                # nx never exceeds the buffer: a caller that lies about its buffer is not the FMU's bug.
+                nx_all = 296
+                buf = (c_d * nx_all)(*[rng.choice(reals) for _ in range(nx_all)])
+                nx = rng.choice([nx_all, nx_all, 0, 5, nx_all - 1])
+                arr = buf if rng.random() < 0.95 else None
+                me = rng.randrange(9)
+                name = ['SetTime', 'EnterEventMode', 'NewDiscreteStates', 'EnterContinuousTimeMode',
+                        'CompletedIntegratorStep', 'SetContinuousStates', 'GetDerivatives',
+                        'GetContinuousStates', 'GetNominalsOfContinuousStates'][me]
+                if me == 0:
+                    lib.fmi2SetTime(target, c_d(rng.choice(reals)))
+                elif me == 1:
+                    lib.fmi2EnterEventMode(target)
+                elif me == 2:
+                    info = (ctypes.c_int * 8)()
+                    lib.fmi2NewDiscreteStates(target, info if rng.random() < 0.9 else None)
+                elif me == 3:
+                    lib.fmi2EnterContinuousTimeMode(target)
+                elif me == 4:
+                    a, b = c_i(), c_i()
+                    lib.fmi2CompletedIntegratorStep(target, 1, ctypes.byref(a) if rng.random() < 0.9 else None,
+                                                    ctypes.byref(b) if rng.random() < 0.9 else None)
+                elif me == 5:
+                    lib.fmi2SetContinuousStates(target, arr, nx)
+                else:
+                    fn = [lib.fmi2GetDerivatives, lib.fmi2GetContinuousStates,
+                          lib.fmi2GetNominalsOfContinuousStates][me - 6]
+                    fn(target, arr, nx)
             elif r < 0.93:
                 name = 'Status'
                 v = c_d()

@@ -88,10 +88,13 @@ def test_pressure_port_coupling_diverges_and_wave_ports_do_not():
     # The tract's glottal-end pressure fed to p_supra one step late: a loop of gain
     # |dQ/dp_supra| Z_tract > 1 (COUPLING.md). Within 50 ms the flow swings past ±1 L/s
     # (or the fold leaves its range); the same system through wave ports stays bounded.
-    p = voice.couple('a', 800, 0.05, ports='pressure', keep_partial=True)
+    # Over 30 ms: the pressure-port loop diverges in about 20 ms, while the wave-coupled
+    # /a/ at 800 Pa leaves the linear fold's range only later, after 35-100 ms depending
+    # on dt (a physical limit, issue 6; its own strict xfail below).
+    p = voice.couple('a', 800, 0.03, ports='pressure', keep_partial=True)
     assert p['error'] is not None or np.max(np.abs(p['Q'])) > 1e-3
     assert np.max(np.abs(p['Q'])) > 1e-3 or np.max(np.abs(p['p_supra_glottis'])) > 1e4
-    w = voice.couple('a', 800, 0.05, keep_partial=True)
+    w = voice.couple('a', 800, 0.03, keep_partial=True)
     assert w['error'] is None
     assert np.max(np.abs(w['Q'])) < 1e-3 and np.max(np.abs(w['p_supra_glottis'])) < 1e4
 

@@ -68,7 +68,8 @@ def test_motion_decays_well_below_onset(fmu_path):
 
 
 def test_pressure_step_given_as_input_changes_the_flow(fmu_path):
-    signal = np.array([(0.0, 300.0), (0.05, 300.0), (0.05, 1000.0), (0.1, 1000.0)],
+    # 300 → 800 Pa: the fold phonates at 800 Pa; 1000 Pa is past its range (README, Range of validity).
+    signal = np.array([(0.0, 300.0), (0.05, 300.0), (0.05, 800.0), (0.1, 800.0)],
                       dtype=[('time', np.float64), ('p_sub', np.float64)])
     r = fmpy.simulate_fmu(fmu_path, stop_time=0.1, output_interval=1e-4, input=signal)
     before = np.mean(window(r, 0.03, 0.05)['Q'])

@@ -3,14 +3,16 @@ import os
 
 from fmpy import read_model_description
 
+from variables_table import expand
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 
 
 def test_readme_lists_every_variable_with_its_unit_and_start(fmu_path):
     readme = open(os.path.join(ROOT, 'README.md'), encoding='utf-8').read()
     readme = readme.split('## Variables', 1)[1].split('\n## ', 1)[0]  # the variable table's section
-    rows = {line.split('|')[1].strip().strip('`'): line for line in readme.splitlines()
-            if line.startswith('| `')}
+    rows = {name: line for line in readme.splitlines() if line.startswith('| `')
+            for name in expand(line.split('|')[1].strip().strip('`'))}
     md = read_model_description(fmu_path)
     for v in md.modelVariables:
         assert v.name in rows, v.name

@@ -10,8 +10,8 @@ from analysis import source_metrics
 N_MODES = 80
 TOLERANCE = {'F0_Hz': 0.01, 'mean_flow_cm3_s': 0.02, 'ac_flow_cm3_s': 0.03, 'mfdr_L_s2': 0.05}
 KNOWN_MISSES = {
-    'mean_flow_cm3_s': 'the reduced fold passes 2-2.5 % more mean flow at 80-160 modes '
-                       '(results/reduction/report.md); the error stops shrinking with the basis',
+    'ac_flow_cm3_s': 'at 80 modes the reduced fold has 3.8-3.9 % less AC flow (results/reduction/report.md); '
+                     'the limit cycle near the onset is sensitive to the truncated medial dynamics',
 }
 
 

@@ -1,0 +1,126 @@
+"""Model Exchange (issue 9): the reduced fold as an ODE for the host's integrator,
+through FMPy with CVODE and with forward Euler, against the reduced fold in
+Co-Simulation (the same basis; Newmark at 44.1 kHz with the loads of the predicted
+geometry, converged in dt to < 0.2 %, README). Tolerances: issue 9's F0 1 %, mean flow 2 %."""
+import ctypes
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Model
+
+import fmu_slaves
+from analysis import source_metrics
+
+START = {'p_sub': 800.0}
+
+
+@pytest.fixture(scope='module')
+def cs_reduced(fmu_path):
+    return fmpy.simulate_fmu(fmu_path, stop_time=0.1, output_interval=1e-4, start_values=dict(START, reduction=1))
+
+
+def compare(cs, me, t0):
+    a, b = source_metrics(cs, t0), source_metrics(me, t0)
+    assert a['cycles'] >= 4 and b['cycles'] >= 4, 'both should phonate'
+    for key, tol in [('F0_Hz', 0.01), ('mean_flow_cm3_s', 0.02)]:
+        assert abs(b[key] / a[key] - 1) <= tol, f'{key}: ME {b[key]:.4g} vs CS {a[key]:.4g}'
+
+
+def test_both_interfaces_are_declared_and_the_states_counted(fmu_path):
+    md = read_model_description(fmu_path)
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
+    assert len(md.derivatives) == 296 and md.numberOfEventIndicators == 0
+
+
+def test_cvode_follows_the_co_simulation(fmu_path, cs_reduced):
+    me = fmpy.simulate_fmu(fmu_path, fmi_type='ModelExchange', solver='CVode', relative_tolerance=1e-4,
+                           stop_time=0.1, output_interval=1e-4, start_values=START)
+    compare(cs_reduced, me, 0.05)
+
+
+def test_forward_euler_follows_the_co_simulation(fmu_path, cs_reduced):
+    # Explicit Euler is stable here below about 1 µs (the penalty contact is undamped).
+    me = fmpy.simulate_fmu(fmu_path, fmi_type='ModelExchange', solver='Euler', step_size=1e-6,
+                           stop_time=0.05, output_interval=1e-6, start_values=START)
+    cs = cs_reduced[cs_reduced['time'] <= 0.05 + 1e-9]
+    compare(cs, me, 0.025)
+
+
+@pytest.fixture
+def me_instance(fmu_path, tmp_path):
+    d, md = fmu_slaves.unpack('VocalFold', tmp_path)
+    m = FMU2Model(guid=md.guid, unzipDirectory=d, modelIdentifier=md.modelExchange.modelIdentifier,
+                  instanceName='me')
+    m.instantiate()
+    yield m, {v.name: v.valueReference for v in md.modelVariables}
+    m.freeInstance()
+
+
+def test_a_basis_of_another_size_is_refused_at_initialization(me_instance):
+    m, vr = me_instance
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.setInteger([vr['n_modes']], [20])
+    with pytest.raises(fmpy.fmi1.FMICallException):
+        m.exitInitializationMode()
+
+
+def test_a_call_out_of_order_is_an_error_and_the_states_are_kept(me_instance):
+    m, vr = me_instance
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    ptr = lambda a: a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    before, after = np.zeros(296), np.ones(296)
+    m.getContinuousStates(ptr(before), 296)
+    # fmi2SetContinuousStates belongs to continuous-time mode, not to event mode.
+    assert m.dll.fmi2SetContinuousStates(m.component, ptr(after), ctypes.c_size_t(296)) == 3
+    m.getContinuousStates(ptr(after), 296)  # allowed in the Error state
+    assert np.array_equal(before, after)
+
+
+def test_wrong_nx_nan_states_and_null_arrays_are_errors(fmu_path, tmp_path):
+    d, md = fmu_slaves.unpack('VocalFold', tmp_path)
+    def fresh():
+        m = FMU2Model(guid=md.guid, unzipDirectory=d, modelIdentifier='VocalFold', instanceName='me')
+        m.instantiate()
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        m.exitInitializationMode()
+        m.newDiscreteStates()
+        m.enterContinuousTimeMode()
+        return m
+    m = fresh()
+    x = np.zeros(296)
+    m.getContinuousStates(x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), 296)
+    assert np.all(np.isfinite(x)) and np.any(x != 0.0)
+    dx = np.zeros(296)
+    m.getDerivatives(dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), 296)
+    assert np.all(np.isfinite(dx))
+    c, dll = m.component, m.dll
+    bad = x.copy()
+    bad[7] = np.nan
+    assert dll.fmi2SetContinuousStates(c, bad.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), ctypes.c_size_t(296)) == 3
+    m.freeInstance()
+    for call in (lambda m: m.dll.fmi2SetContinuousStates(m.component, x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), ctypes.c_size_t(295)),
+                 lambda m: m.dll.fmi2GetDerivatives(m.component, None, ctypes.c_size_t(296)),
+                 lambda m: m.dll.fmi2CompletedIntegratorStep(m.component, 1, None, None)):
+        m = fresh()
+        before, after = np.zeros(296), np.zeros(296)
+        m.getContinuousStates(before.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), 296)
+        assert call(m) == 3
+        m.getContinuousStates(after.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), 296)
+        assert np.array_equal(before, after)
+        m.freeInstance()
+
+
+def test_the_declared_states_are_the_generator_s():
+    import subprocess
+    import sys
+    import os
+    script = os.path.join(os.path.dirname(__file__), 'me_states.py')
+    r = subprocess.run([sys.executable, script, '--check'], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
