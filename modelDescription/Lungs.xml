@@ -3,7 +3,7 @@
 <fmiModelDescription fmiVersion="2.0" modelName="Lungs" guid="{3e9b1f70-8d2c-4a15-b6e4-7c0a9d1e2f38}"
   description="Subglottal tract (trachea and main bronchi) as a wave-reflection tube driven by the lung pressure, with a glottal-end wave port."
   generationTool="VocalFold" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="Lungs" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="Lungs" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>

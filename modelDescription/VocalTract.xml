@@ -3,7 +3,7 @@
 <fmiModelDescription fmiVersion="2.0" modelName="VocalTract" guid="{a7c3e1d2-5b4f-4e6a-9c8d-2f1e0b3a4c5d}"
   description="Wave-reflection (Kelly-Lochbaum) vocal tract with wall losses and lip radiation, built-in MRI vowels (Story, Titze and Hoffman 1996), and a glottal-end wave port."
   generationTool="VocalFold" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="VocalTract" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="VocalTract" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>

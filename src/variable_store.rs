@@ -5,7 +5,7 @@
 
 use crate::model_description::{Causality, VarType, Variable};
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Value {
     Real(f64),
     Integer(i32),
@@ -110,6 +110,15 @@ impl VarStore {
             Some(Value::Str(x)) => x,
             _ => panic!("value reference {vr} is not a stored String"),
         }
+    }
+
+    /// Every stored value (inputs and parameters) with its value reference.
+    pub fn stored(&self) -> Vec<(u32, Value)> {
+        self.vars
+            .iter()
+            .zip(&self.values)
+            .filter_map(|(v, x)| x.clone().map(|x| (v.vr, x)))
+            .collect()
     }
 
     /// The stored value of a settable variable, if `vr` is one of type `ty`.

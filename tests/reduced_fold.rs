@@ -1,7 +1,8 @@
 //! The reduced fold (reduction = 1) against the full-order fold it reduces,
 //! with answers that do not come from the reduction itself:
 //! - a complete basis is the full-order model in other coordinates, so a run
-//!   with every mode repeats the full-order run to round-off;
+//!   with every mode (free, or with the medial DOFs held: Craig–Bampton)
+//!   repeats the full-order run to round-off;
 //! - the basis contains K⁻¹ Cᵀ, so the reduced static flexibility of the
 //!   contact DOFs equals the full-order one (K's own factor);
 //! - Rayleigh–Ritz: the kept modes' frequencies are the full ones, and every
@@ -49,11 +50,18 @@ fn a_complete_basis_repeats_the_full_order_run() {
         "{n} DOFs: coarsen the test mesh"
     );
     let full = run(0, 1, COARSE_MESH, 800.0, 0.03, 1e-4);
-    let reduced = run(1, n as i32, COARSE_MESH, 800.0, 0.03, 1e-4);
+    for reduction in [1, 2] {
+        // Every mode of the free fold, or of the fold with its medial DOFs held.
+        let reduced = run(reduction, n as i32, COARSE_MESH, 800.0, 0.03, 1e-4);
+        same_run(&full, &reduced);
+    }
+}
+
+fn same_run(full: &[[f64; 4]], reduced: &[[f64; 4]]) {
     let scale: [f64; 4] =
         std::array::from_fn(|c| full.iter().fold(0.0f64, |m, r| m.max(r[c].abs())));
     assert!(scale[0] > 1e-5, "the folds should move");
-    for (a, b) in full.iter().zip(&reduced) {
+    for (a, b) in full.iter().zip(reduced) {
         for c in 0..4 {
             let tol = 1e-6 * scale[c].max(1e-12);
             assert!(
@@ -68,9 +76,9 @@ fn a_complete_basis_repeats_the_full_order_run() {
 
 #[test]
 fn the_reduced_static_flexibility_of_the_medial_surface_is_exact() {
-    for n_modes in [5, 40] {
+    for (reduction, n_modes) in [(1, 5), (1, 40), (2, 5), (2, 40)] {
         let mut full = VocalFoldPair::new(&params(0, 1, 3e-4), None).unwrap();
-        let mut red = VocalFoldPair::new(&params(1, n_modes, 3e-4), None).unwrap();
+        let mut red = VocalFoldPair::new(&params(reduction, n_modes, 3e-4), None).unwrap();
         let g_full = full.folds[0].static_response().unwrap().flexibility;
         let g_red = red.folds[0].static_response().unwrap().flexibility;
         let err = (&g_full - &g_red).abs().max() / g_full.abs().max();

@@ -40,6 +40,24 @@ use common_vr as cv;
 /// bound on the work of one call.
 pub const MAX_SECONDS_PER_STEP: f64 = 10.0;
 
+/// An airway's FMU state as bytes: the stored values by value reference and
+/// what evolves in the run.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct StoredAirway {
+    values: Vec<(u32, Value)>,
+    start_time: f64,
+    initialized: bool,
+    run: Option<StoredRun>,
+}
+
+#[derive(serde::Serialize, serde::Deserialize)]
+struct StoredRun {
+    tube: super::tube::TubeState,
+    samples: u64,
+    u_far: f64,
+    p_rad: f64,
+}
+
 #[derive(Debug, Clone)]
 struct Run {
     tube: WaveTube,
@@ -335,6 +353,54 @@ impl FmuModel for AirwaySim {
 
     fn snapshot(&self) -> Box<dyn Any + Send> {
         Box::new(self.clone())
+    }
+
+    fn snapshot_bytes(&self, snapshot: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
+        let s = snapshot
+            .downcast_ref::<AirwaySim>()
+            .filter(|s| s.kind == self.kind)
+            .ok_or("the FMU state is not one of this model's")?;
+        let stored = StoredAirway {
+            values: s.store.stored(),
+            start_time: s.start_time,
+            initialized: s.initialized,
+            run: s.run.as_ref().map(|r| StoredRun {
+                tube: r.tube.state(),
+                samples: r.samples,
+                u_far: r.u_far,
+                p_rad: r.p_rad,
+            }),
+        };
+        Ok(postcard::to_stdvec(&stored).expect("plain data always serializes"))
+    }
+
+    /// A snapshot from bytes: the values go through the store's own checks, the
+    /// tube is rebuilt from them and gets the stored waves (lengths checked).
+    fn snapshot_from_bytes(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+        let s: StoredAirway = postcard::from_bytes(bytes)
+            .map_err(|e| format!("the stored airway does not decode: {e}"))?;
+        let mut sim = AirwaySim::new(self.kind, self.resource_dir.clone());
+        for (vr, value) in s.values {
+            sim.store
+                .set(vr, value, false)
+                .map_err(|e| format!("stored value: {e}"))?;
+        }
+        if !s.start_time.is_finite() {
+            return Err("the stored start time is not finite".into());
+        }
+        sim.start_time = s.start_time;
+        if let Some(r) = s.run {
+            let run = sim.build()?;
+            run.tube.set_state(&r.tube)?;
+            if !(r.u_far.is_finite() && r.p_rad.is_finite()) {
+                return Err("the stored lip flow or sound is not finite".into());
+            }
+            run.samples = r.samples;
+            run.u_far = r.u_far;
+            run.p_rad = r.p_rad;
+        }
+        sim.initialized = s.initialized;
+        Ok(Box::new(sim))
     }
 
     fn restore(&mut self, snapshot: &(dyn Any + Send)) -> Result<(), String> {

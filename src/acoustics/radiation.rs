@@ -16,6 +16,15 @@ pub struct LipRadiation {
 }
 
 impl LipRadiation {
+    /// The filter's memory (last input and output), what an FMU state saves.
+    pub fn memory(&self) -> [f64; 2] {
+        [self.last_in, self.last_out]
+    }
+
+    pub fn set_memory(&mut self, m: [f64; 2]) {
+        [self.last_in, self.last_out] = m;
+    }
+
     /// For a lip section of area `area` [m²], sound speed `c` [m/s], update step `tau` [s].
     pub fn new(area: f64, c: f64, tau: f64) -> Self {
         let r = 128.0 / (9.0 * std::f64::consts::PI.powi(2));

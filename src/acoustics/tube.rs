@@ -57,7 +57,65 @@ pub struct WaveTube {
     scratch_b: Vec<f64>,
 }
 
+/// What evolves in a tube (its waves, the slow means of the loss filter, the
+/// far end's memory): what an FMU state saves; the rest is rebuilt from the parameters.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TubeState {
+    pub fwd: Vec<f64>,
+    pub bwd: Vec<f64>,
+    pub far_reflected: f64,
+    pub mean_f: Vec<f64>,
+    pub mean_b: Vec<f64>,
+    pub lips: Option<[f64; 2]>,
+}
+
 impl WaveTube {
+    pub fn state(&self) -> TubeState {
+        TubeState {
+            fwd: self.fwd.clone(),
+            bwd: self.bwd.clone(),
+            far_reflected: self.far_reflected,
+            mean_f: self.mean_f.clone(),
+            mean_b: self.mean_b.clone(),
+            lips: match &self.far_end {
+                FarEnd::Lips(l) => Some(l.memory()),
+                _ => None,
+            },
+        }
+    }
+
+    /// Puts back a `state()` of a tube built from the same parameters.
+    pub fn set_state(&mut self, s: &TubeState) -> Result<(), String> {
+        let n = self.fwd.len();
+        let lengths = [s.fwd.len(), s.bwd.len(), s.mean_f.len(), s.mean_b.len()];
+        let own = [n, self.bwd.len(), self.mean_f.len(), self.mean_b.len()];
+        if lengths != own {
+            return Err(format!(
+                "the stored tube has {lengths:?} values where this one has {own:?}"
+            ));
+        }
+        let all = s.fwd.iter().chain(&s.bwd).chain(&s.mean_f).chain(&s.mean_b);
+        if !(all.chain([&s.far_reflected]).all(|x| x.is_finite())) {
+            return Err("the stored tube's waves are not finite".into());
+        }
+        match (&mut self.far_end, s.lips) {
+            (FarEnd::Lips(l), Some(m)) if m.iter().all(|x| x.is_finite()) => l.set_memory(m),
+            (FarEnd::Lips(_), _) => {
+                return Err("the stored tube has no lip radiation memory".into())
+            }
+            (_, Some(_)) => {
+                return Err("the stored tube radiates at lips this one does not have".into())
+            }
+            _ => {}
+        }
+        self.fwd.clone_from(&s.fwd);
+        self.bwd.clone_from(&s.bwd);
+        self.far_reflected = s.far_reflected;
+        self.mean_f.clone_from(&s.mean_f);
+        self.mean_b.clone_from(&s.mean_b);
+        Ok(())
+    }
+
     /// A tube of `areas` [m²] with sections of length `dz` [m], wall loss `kappa`,
     /// updated every `tau` [s] (half a sample).
     pub fn new(areas: Vec<f64>, dz: f64, tau: f64, kappa: f64, far_end: FarEnd) -> Self {

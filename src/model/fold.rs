@@ -8,7 +8,7 @@
 //! displacements and forces, and contact reaches the fold only through its
 //! medial flexibility (`response`), never through the integrator's state.
 
-use super::reduction::ReducedBasis;
+use super::reduction::{BasisKind, ReducedBasis};
 use super::tension::{FibreSection, FibreTension};
 use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices};
 use crate::element::tri3::ZModes;
@@ -42,9 +42,9 @@ pub struct FoldSpec<'a> {
     pub damping: Rayleigh,
     /// Fibre stress grows with deformation.
     pub dynamic_tension: bool,
-    /// Reduced dynamics with this many lowest modes (plus the medial static
-    /// responses); None for the full-order fold.
-    pub reduced_modes: Option<usize>,
+    /// Reduced dynamics with this many lowest modes of this kind (plus the medial
+    /// static responses); None for the full-order fold.
+    pub reduced_modes: Option<(usize, BasisKind)>,
 }
 
 /// How a fold moves.
@@ -186,9 +186,9 @@ impl Fold {
         });
         let dynamics = match spec.reduced_modes {
             None => FoldDynamics::Full(integrator),
-            Some(n_modes) => {
+            Some((n_modes, kind)) => {
                 let loaded: Vec<usize> = medial_eqs.iter().flat_map(|e| [e[0], e[1]]).collect();
-                let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes)?;
+                let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes, kind)?;
                 FoldDynamics::Reduced {
                     integrator: ModalNewmark::new(Arc::new(basis.lambda.clone()), spec.damping),
                     basis: Arc::new(basis),

@@ -7,6 +7,7 @@
 
 use super::fold::{Fold, FoldSpec, Response};
 use super::params::{Parameters, LEFT, RIGHT};
+use super::reduction::BasisKind;
 use crate::contact::ContactLaw;
 use crate::flow::FlowParams;
 use crate::geometry::LayerProfile;
@@ -202,7 +203,11 @@ impl VocalFoldPair {
                 ap: p.ap(),
                 damping,
                 dynamic_tension: p.dynamic_tension,
-                reduced_modes: (p.reduction == 1).then_some(p.n_modes as usize),
+                reduced_modes: match p.reduction {
+                    1 => Some((p.n_modes as usize, BasisKind::Augmented)),
+                    2 => Some((p.n_modes as usize, BasisKind::CraigBampton)),
+                    _ => None,
+                },
             })
             .map_err(ModelError::Parameter)
         };

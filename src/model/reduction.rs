@@ -33,21 +33,57 @@ pub struct ReducedBasis {
     pub n_static: usize,
 }
 
+/// Which vibration modes the basis keeps beside the medial static responses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BasisKind {
+    /// The free fold's lowest modes (modal truncation augmentation).
+    Augmented,
+    /// The lowest modes of the fold with its medial DOFs held (Craig & Bampton
+    /// 1968, "Coupling of substructures for dynamic analyses", AIAA J. 6(7)): with
+    /// the static responses (the constraint modes' span) the medial surface moves
+    /// as the full fold's would under any medial load, and the interior modes
+    /// describe what moves behind it.
+    CraigBampton,
+}
+
 impl ReducedBasis {
     /// The basis of the fold whose K, M are `integrator`'s, loaded at `medial_eqs`
-    /// (the (U, V) equations of the medial nodes, flattened node-major).
+    /// (the (U, V) equations of the medial nodes, flattened node-major): the
+    /// `n_modes` modes of `kind` and the medial static responses, M-orthonormalised
+    /// and diagonalised by a Rayleigh–Ritz step on their span.
     pub fn build(
         integrator: &mut Newmark,
         medial_eqs: &[usize],
         n_modes: usize,
+        kind: BasisKind,
     ) -> Result<Self, String> {
         let n = integrator.n();
-        let n_modes = n_modes.min(n);
-        let modes = lowest_modes(integrator.stiffness(), integrator.mass(), n_modes)
-            .map_err(|e| format!("reduced fold, modes: {e}"))?;
-        let phi = DMatrix::from_fn(n, n_modes, |i, j| modes.vectors[j][i]);
-        // Static responses to unit loads on the medial DOFs, less their modal part
-        // Φ Φᵀ M r (M-orthogonal to the kept modes, hence also K-orthogonal).
+        let phi = match kind {
+            BasisKind::Augmented => {
+                let count = n_modes.min(n);
+                let modes = lowest_modes(integrator.stiffness(), integrator.mass(), count)
+                    .map_err(|e| format!("reduced fold, modes: {e}"))?;
+                DMatrix::from_fn(n, count, |i, j| modes.vectors[j][i])
+            }
+            BasisKind::CraigBampton => {
+                let interior: Vec<usize> = (0..n).filter(|e| !medial_eqs.contains(e)).collect();
+                let count = n_modes.min(interior.len());
+                let k = principal_submatrix(integrator.stiffness(), &interior);
+                let m = principal_submatrix(integrator.mass(), &interior);
+                let modes = lowest_modes(&k, &m, count)
+                    .map_err(|e| format!("reduced fold, fixed-interface modes: {e}"))?;
+                let mut phi = DMatrix::zeros(n, count);
+                for (j, v) in modes.vectors.iter().enumerate() {
+                    for (r, &e) in interior.iter().enumerate() {
+                        phi[(e, j)] = v[r];
+                    }
+                }
+                phi
+            }
+        };
+        let n_modes = phi.ncols();
+        // Static responses to unit loads on the medial DOFs, less their part in
+        // span Φ (Gram–Schmidt in M, twice for round-off).
         let statics = integrator
             .static_columns(medial_eqs)
             .map_err(|e| format!("reduced fold, static responses: {e}"))?;
@@ -59,7 +95,6 @@ impl ReducedBasis {
             .map(|j| m.quadratic_form(r.column(j).as_slice()))
             .fold(0.0f64, f64::max);
         for _ in 0..2 {
-            // Twice: classical Gram–Schmidt against Φ, repeated for round-off.
             let mr = apply(m, &r);
             let coeff = phi.transpose() * &mr;
             r -= &phi * coeff;
@@ -74,36 +109,27 @@ impl ReducedBasis {
         let whiten = DMatrix::from_fn(medial_eqs.len(), keep.len(), |i, j| {
             eig.eigenvectors[(i, keep[j])] / eig.eigenvalues[keep[j]].sqrt()
         });
-        let mut columns: Vec<(f64, Vec<f64>)> = (0..n_modes)
-            .map(|j| {
-                (
-                    modes.eigenvalues[j],
-                    phi.column(j).iter().cloned().collect(),
-                )
-            })
-            .collect();
+        let mut t = DMatrix::zeros(n, n_modes + keep.len());
+        t.columns_mut(0, n_modes).copy_from(&phi);
         if !keep.is_empty() {
-            // Diagonalise K on the added vectors (none are left if the modes span everything).
-            let q = &r * whiten;
-            let kq = apply(integrator.stiffness(), &q);
-            let keig = SymmetricEigen::new(symmetrize(q.transpose() * &kq));
-            let added = &q * &keig.eigenvectors;
-            columns.extend((0..added.ncols()).map(|j| {
-                (
-                    keig.eigenvalues[j],
-                    added.column(j).iter().cloned().collect(),
-                )
-            }));
+            t.columns_mut(n_modes, keep.len()).copy_from(&(&r * whiten));
         }
-        columns.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let count = columns.len();
-        let psi = DMatrix::from_fn(n, count, |i, j| columns[j].1[i]);
-        let lambda: Vec<f64> = columns.iter().map(|c| c.0).collect();
+        // Rayleigh–Ritz on span T (M-orthonormal): Ψ = T Y with Yᵀ (Tᵀ K T) Y = diag λ.
+        let kt = apply(integrator.stiffness(), &t);
+        let keig = SymmetricEigen::new(symmetrize(t.transpose() * &kt));
+        let mut order: Vec<usize> = (0..keig.eigenvalues.len()).collect();
+        order.sort_by(|&a, &b| keig.eigenvalues[a].total_cmp(&keig.eigenvalues[b]));
+        let y = DMatrix::from_fn(order.len(), order.len(), |i, j| {
+            keig.eigenvectors[(i, order[j])]
+        });
+        let psi = &t * y;
+        let lambda: Vec<f64> = order.iter().map(|&k| keig.eigenvalues[k]).collect();
         if let Some(bad) = lambda.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
             return Err(format!(
                 "reduced fold: a basis eigenvalue is {bad}; K must be positive definite"
             ));
         }
+        let count = lambda.len();
         let medial = DMatrix::from_fn(medial_eqs.len(), count, |i, j| psi[(medial_eqs[i], j)]);
         Ok(Self {
             psi,
@@ -117,6 +143,29 @@ impl ReducedBasis {
     /// Number of reduced coordinates N.
     pub fn size(&self) -> usize {
         self.lambda.len()
+    }
+}
+
+/// A restricted to the equations `keep` (in that order).
+fn principal_submatrix(a: &SymMatrix, keep: &[usize]) -> SymMatrix {
+    let mut new = vec![usize::MAX; a.n()];
+    for (k, &e) in keep.iter().enumerate() {
+        new[e] = k;
+    }
+    let sym = a.mat.symbolic();
+    let (ptr, rows, vals) = (sym.col_ptr(), sym.row_idx(), a.mat.val());
+    let mut triplets = Vec::new();
+    for j in 0..a.n() {
+        for k in ptr[j]..ptr[j + 1] {
+            let (r, c) = (new[rows[k]], new[j]);
+            if r != usize::MAX && c != usize::MAX {
+                triplets.push(faer::sparse::Triplet::new(r, c, vals[k]));
+            }
+        }
+    }
+    SymMatrix {
+        mat: faer::sparse::SparseColMat::try_new_from_triplets(keep.len(), keep.len(), &triplets)
+            .expect("indices in range"),
     }
 }
 

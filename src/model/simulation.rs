@@ -175,7 +175,7 @@ impl Simulation {
 
     fn with_interface(&self, p: &Parameters) -> Parameters {
         let mut p = p.clone();
-        if self.model_exchange {
+        if self.model_exchange && p.reduction == 0 {
             p.reduction = 1;
         }
         p

@@ -52,6 +52,9 @@ def child(seed, n_calls):
     lib.fmi2SetFMUstate.argtypes = [c_vp, c_vp]
     lib.fmi2FreeFMUstate.argtypes = [c_vp, c_vp]
     lib.fmi2GetRealStatus.argtypes = lib.fmi2GetBooleanStatus.argtypes = [c_vp, c_i, c_vp]
+    lib.fmi2SerializedFMUstateSize.argtypes = [c_vp, c_vp, c_vp]
+    lib.fmi2SerializeFMUstate.argtypes = [c_vp, c_vp, c_vp, c_sz]
+    lib.fmi2DeSerializeFMUstate.argtypes = [c_vp, c_vp, c_sz, c_vp]
     for name in ['fmi2EnterEventMode', 'fmi2EnterContinuousTimeMode']:
         getattr(lib, name).argtypes = [c_vp]
     lib.fmi2SetTime.argtypes = [c_vp, c_d]
@@ -163,6 +166,26 @@ def child(seed, n_calls):
                 st = c_vp()
                 if lib.fmi2GetFMUstate(target, ctypes.byref(st) if rng.random() < 0.95 else None) == 0 and st.value:
                     states.append((h, st.value))
+            elif r < 0.83 and states:
+                # Serialize a state (sometimes with a short buffer), damage the bytes at
+                # random, and read them back: a clear error or a state, never a crash.
+                name = 'SerializeFMUstate'
+                _, st = rng.choice(states)
+                size = c_sz()
+                if lib.fmi2SerializedFMUstateSize(target, st, ctypes.byref(size) if rng.random() < 0.95 else None) == 0:
+                    n_bytes = size.value - (1 if rng.random() < 0.1 else 0)
+                    buf = ctypes.create_string_buffer(max(n_bytes, 1))
+                    if lib.fmi2SerializeFMUstate(target, st, buf, n_bytes) == 0:
+                        data = bytearray(buf.raw[:n_bytes])
+                        for _ in range(rng.choice([0, 0, 1, 3])):
+                            data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
+                        if rng.random() < 0.2:
+                            data = data[:rng.randrange(len(data) + 1)]
+                        name = 'DeSerializeFMUstate'
+                        back = c_vp()
+                        raw = ctypes.create_string_buffer(bytes(data), max(len(data), 1))
+                        if lib.fmi2DeSerializeFMUstate(target, raw, len(data), ctypes.byref(back)) == 0 and back.value:
+                            states.append((h, back.value))
             elif r < 0.86 and states:
                 name = 'SetFMUstate'
                 _, st = rng.choice(states)
@@ -318,6 +341,7 @@ def main():
         print(f)
     steps = {k: v for k, v in sorted(tally.items()) if k.startswith('DoStep')}
     print('DoStep by status (0 OK, 2 Discard, 3 Error):', steps)
+    print('calls by name:', dict(sorted((k, v) for k, v in tally.items() if not k.startswith('DoStep'))))
     print(f'{made} calls: {crashes} crashes, {hangs} hangs')
     sys.exit(1 if failures else 0)
 

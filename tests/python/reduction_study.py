@@ -3,9 +3,10 @@ and parameters. For each subglottal pressure and basis size, the source measures
 the last 0.3 s of a 0.5 s run and their differences from the full-order run, beside the
 full model's own noise floor (the same run with p_sub changed by 1e-9 relative); then
 the cost of a step (`vocalfold bench`, all cases in this one script, as ratios to the
-full-order step). Writes results/reduction/ (table.csv, bench.csv, report.md, errors.png).
+full-order step). Writes results/reduction/ (table.csv, bench.csv, report.md; with
+--reduction 2, the Craig-Bampton basis, table-2.csv, bench-2.csv, report-2.md).
 
-    python tests/python/reduction_study.py [--modes 10 20 40 80 160] [--pressures 700 800 900]
+    python tests/python/reduction_study.py [--reduction 1|2] [--modes 10 20 40 80 160] [--pressures 700 800 900]
 """
 import argparse
 import concurrent.futures as cf
@@ -18,7 +19,7 @@ import sys
 sys.path.insert(0, os.path.dirname(__file__))
 from source_study import EXE, ROOT, simulate  # noqa: E402
 
-OUT = os.path.join(ROOT, 'results', 'reduction')
+OUT = os.path.join(ROOT, 'results', 'reduction')  # report-<reduction>.md beside the others
 MEASURES = ('F0_Hz', 'mean_flow_cm3_s', 'ac_flow_cm3_s', 'closed_quotient', 'mfdr_L_s2')
 # Issue 9's tolerances: relative for F0, mean flow, AC flow, MFDR; absolute for CQ.
 TOLERANCE = {'F0_Hz': 0.01, 'mean_flow_cm3_s': 0.02, 'ac_flow_cm3_s': 0.03,
@@ -49,6 +50,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--modes', type=int, nargs='+', default=[10, 20, 40, 80, 160])
     ap.add_argument('--pressures', type=float, nargs='+', default=[700.0, 800.0, 900.0])
+    ap.add_argument('--reduction', type=int, default=1, choices=[1, 2],
+                    help='1 modal truncation augmentation, 2 Craig-Bampton')
     ap.add_argument('--set', action='append', default=[], metavar='NAME=VALUE',
                     help='settings common to every case (e.g. mesh_size=1.5e-4)')
     a = ap.parse_args()
@@ -59,7 +62,7 @@ def main():
         cases.append(('full', 0, p, dict(common)))
         cases.append(('full, p_sub × (1 + 1e-9)', 0, p * (1 + 1e-9), dict(common)))
         for n in a.modes:
-            cases.append((f'reduced {n}', n, p, dict(common, reduction=1, n_modes=n)))
+            cases.append((f'reduced {n}', n, p, dict(common, reduction=a.reduction, n_modes=n)))
     with cf.ThreadPoolExecutor(2) as ex:
         futs = [ex.submit(simulate, s, p, tag=f'red_{i}', out_dir=OUT) for i, (_, _, p, s) in enumerate(cases)]
         results = []
@@ -86,16 +89,17 @@ def main():
                 row['meets_all'] = all(meets(row['diff_' + k], floor[k], k) for k in MEASURES)
             rows.append(row)
     keys = sorted({k for r in rows for k in r}, key=lambda k: (k not in rows[0], k))
-    with open(os.path.join(OUT, 'table.csv'), 'w', newline='') as f:
+    suffix = '' if a.reduction == 1 else f'-{a.reduction}'
+    with open(os.path.join(OUT, f'table{suffix}.csv'), 'w', newline='') as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         w.writerows(rows)
     # Cost of a step, every case in this one script (ratios are what to compare).
     costs = [('full', 0, bench(dict(common)))]
     for n in a.modes:
-        costs.append((f'reduced {n}', n, bench(dict(common, reduction=1, n_modes=n))))
+        costs.append((f'reduced {n}', n, bench(dict(common, reduction=a.reduction, n_modes=n))))
     base = costs[0][2]['us_per_step']
-    with open(os.path.join(OUT, 'bench.csv'), 'w', newline='') as f:
+    with open(os.path.join(OUT, f'bench{suffix}.csv'), 'w', newline='') as f:
         w = csv.writer(f)
         w.writerow(['case', 'n_modes', 'coordinates_per_fold', 'us_per_step', 'ratio_to_full', 'real_time_factor_44k1'])
         for label, n, b in costs:
@@ -105,7 +109,7 @@ def main():
 
 
 def report(rows, costs, a, common):
-    lines = ['# Reduced fold against full order', '',
+    lines = [f"# Reduced fold ({'modal truncation augmentation' if a.reduction == 1 else 'Craig-Bampton'}) against full order", '',
              f'Settings common to every case: {common or "defaults"}. Differences: relative for F0, '
              'mean flow, AC flow and MFDR, absolute for the closed quotient; the noise floor '
              '(full model, p_sub × (1 + 1e-9)) in brackets. Tolerances (issue 9): F0 1 %, '
@@ -136,7 +140,8 @@ def report(rows, costs, a, common):
     for label, n, b in costs:
         lines.append(f"| {label} | {b['coordinates_per_fold']} | {b['us_per_step']:.1f} | "
                      f"{b['us_per_step'] / base:.3f} | {b['real_time_factor_44k1']:.2f} |")
-    with open(os.path.join(OUT, 'report.md'), 'w') as f:
+    name = 'report.md' if a.reduction == 1 else f'report-{a.reduction}.md'
+    with open(os.path.join(OUT, name), 'w') as f:
         f.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
 

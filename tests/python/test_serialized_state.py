@@ -105,3 +105,31 @@ def test_a_small_buffer_and_a_foreign_state_pointer_are_errors(unpacked):
     assert b.dll.fmi2SerializedFMUstateSize(b.component, saved, None) == 3
     a.freeInstance()
     b.freeInstance()
+
+
+@pytest.mark.parametrize('name,inputs', [('VocalTract', {'wave_in': 120.0}), ('Lungs', {'p_lung': 800.0})])
+def test_the_airways_serialize_and_continue_bit_identically(name, inputs, tmp_path):
+    unpacked = fmu_slaves.unpack(name, tmp_path)
+    a, vr = fmu_slaves.started(unpacked, reals=inputs)
+    outs = [v for k, v in vr.items() if k in ('wave_out', 'p_rad', 'u_lips')]
+    h = 1 / 44100
+    for k in range(200):
+        a.doStep(k * h, h)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    ref = []
+    for k in range(200, 300):
+        a.doStep(k * h, h)
+        ref.append(a.getReal(outs))
+    assert max(abs(x) for r in ref for x in r) > 0, 'the tube should carry waves'
+    b, _ = fmu_slaves.started(unpacked)
+    b.setFMUstate(b.deSerializeFMUstate(blob))
+    got = []
+    for k in range(200, 300):
+        b.doStep(k * h, h)
+        got.append(b.getReal(outs))
+    assert got == ref
+    damaged = bytearray(blob)
+    damaged[len(damaged) // 2] ^= 0x10
+    assert deserialize_status(b, bytes(damaged)) == 3
+    a.freeInstance()
+    b.freeInstance()
