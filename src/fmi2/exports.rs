@@ -577,14 +577,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: size_t,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice` rejects a NULL buffer, `state` is checked for NULL, and an existing state is freed only if this instance owns it.
+    // SAFETY: the importer passes the instance, arrays and strings of the FMI 2.0 C API; guard rejects a NULL instance, `slice` rejects a NULL buffer, `state` is checked for NULL and only written.
     unsafe {
         guard(c, Call::FmuState, "fmi2DeSerializeFMUstate", |inst| {
             let out = state.as_mut().ok_or("FMUstate pointer is NULL")?;
             let data = slice(bytes, size, "serializedState")?;
             let data: Vec<u8> = data.iter().map(|&b| b as u8).collect();
-            let saved = inst.deserialize_state(&data)?;
-            hand_out(inst, out, saved);
+            // *FMUstate is an output here (only fmi2GetFMUstate may reuse the slot's state).
+            *out = Box::into_raw(inst.deserialize_state(&data)?) as fmi2FMUstate;
             Ok(Status::Ok)
         })
     }
@@ -762,7 +762,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     unsafe {
         guard(
             c,
-            Call::GetContinuous,
+            Call::GetNominals,
             "fmi2GetNominalsOfContinuousStates",
             |inst| inst.nominals(slice_mut(x, nx, "x_nominal")?),
         )

@@ -317,6 +317,7 @@ impl Instance {
         let model = self.sim.snapshot_bytes(saved.snapshot.as_ref())?;
         Ok(serialized_state::write(&Envelope {
             guid: self.guid,
+            model_exchange: self.model_exchange,
             state: saved.state,
             stop_time: saved.stop_time,
             model: &model,
@@ -326,7 +327,7 @@ impl Instance {
     /// A new state of this instance from bytes (fmi2DeSerializeFMUstate). Whether
     /// its integrator history fits the model is checked when it is set.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Box<SavedState>, String> {
-        let e = serialized_state::read(bytes, self.guid)?;
+        let e = serialized_state::read(bytes, self.guid, self.model_exchange)?;
         let saved = Box::new(SavedState {
             snapshot: self.sim.snapshot_from_bytes(e.model)?,
             state: e.state,

@@ -53,8 +53,9 @@ pub enum Call {
     CompletedIntegratorStep,
     SetTime,
     SetContinuousStates,
-    /// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates.
+    /// fmi2GetDerivatives, fmi2GetEventIndicators, fmi2GetContinuousStates.
     GetContinuous,
+    GetNominals,
 }
 
 impl Call {
@@ -83,6 +84,7 @@ impl Call {
             Call::SetTime => EVENT | CONT,
             Call::SetContinuousStates => CONT,
             Call::GetContinuous => INIT | EVENT | CONT | TERM | ERR,
+            Call::GetNominals => INST | EVENT | CONT | TERM | ERR,
         }
     }
 
@@ -121,5 +123,7 @@ mod tests {
         assert!(!Call::DoStep.is_allowed_in(ContinuousTimeMode));
         assert!(!Call::SetTime.is_allowed_in(StepComplete));
         assert!(Call::Terminate.is_allowed_in(ContinuousTimeMode));
+        assert!(Call::GetNominals.is_allowed_in(Instantiated));
+        assert!(!Call::GetContinuous.is_allowed_in(Instantiated));
     }
 }

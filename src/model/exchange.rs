@@ -56,9 +56,13 @@ impl Simulation {
     }
 
     /// The run, checked to have the state count modelDescription.xml declares.
-    fn exchange_run(&mut self) -> Result<&mut super::simulation::Run, ModelError> {
-        if !self.model_exchange {
-            return Err(parameter("this instance is Co-Simulation".into()));
+    /// Co-Simulation may read the states of a reduced run of that size; only
+    /// Model Exchange sets them.
+    fn exchange_run(&mut self, write: bool) -> Result<&mut super::simulation::Run, ModelError> {
+        if write && !self.model_exchange {
+            return Err(parameter(
+                "this instance is Co-Simulation: its states move only by fmi2DoStep".into(),
+            ));
         }
         let run = self.build()?;
         let n = per_fold();
@@ -78,14 +82,14 @@ impl Simulation {
 
     /// Checks the state count at initialization (fmi2ExitInitializationMode).
     pub fn check_exchange(&mut self) -> Result<(), ModelError> {
-        self.exchange_run().map(|_| ())
+        self.exchange_run(false).map(|_| ())
     }
 
     pub fn set_exchange_time(&mut self, t: f64) -> Result<(), ModelError> {
         if !t.is_finite() {
             return Err(parameter(format!("time {t} s is not finite")));
         }
-        let run = self.exchange_run()?;
+        let run = self.exchange_run(true)?;
         run.state.time = t;
         run.stale = true;
         Ok(())
@@ -95,7 +99,7 @@ impl Simulation {
     pub fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), ModelError> {
         let n = per_fold();
         check_len(x.len())?;
-        let run = self.exchange_run()?;
+        let run = self.exchange_run(false)?;
         for side in [LEFT, RIGHT] {
             let s = &run.state.folds[side];
             let b = run.pair.folds[side]
@@ -120,7 +124,7 @@ impl Simulation {
                 x[i]
             )));
         }
-        let run = self.exchange_run()?;
+        let run = self.exchange_run(true)?;
         for side in [LEFT, RIGHT] {
             let b = run.pair.folds[side]
                 .reduced_basis()
@@ -142,7 +146,7 @@ impl Simulation {
         check_len(dx.len())?;
         let (alpha, beta) = (self.params.rayleigh_alpha, self.params.rayleigh_beta);
         let inputs = self.inputs;
-        let run = self.exchange_run()?;
+        let run = self.exchange_run(false)?;
         let contact = run.pair.contact_forces_at(&run.state);
         let mut loads = run.pair.forces_at(&run.state, &inputs).clone();
         for side in [LEFT, RIGHT] {
@@ -171,7 +175,7 @@ impl Simulation {
     pub fn nominals(&mut self, x: &mut [f64]) -> Result<(), ModelError> {
         let n = per_fold();
         check_len(x.len())?;
-        let run = self.exchange_run()?;
+        let run = self.exchange_run(false)?;
         for side in [LEFT, RIGHT] {
             let b = run.pair.folds[side]
                 .reduced_basis()
@@ -185,12 +189,17 @@ impl Simulation {
     }
 
     /// The value of a state or derivative variable (fmi2GetReal), if `vr` is one.
+    /// In Co-Simulation without a reduced basis of the declared size the states do
+    /// not exist: NaN (not an error, which would end the instance).
     pub fn exchange_real(&mut self, vr: u32) -> Option<Result<f64, ModelError>> {
         let (list, index) = if let Some(i) = STATES.iter().position(|&s| s == vr) {
             (0, i)
         } else {
             (1, DERIVATIVES.iter().position(|&d| d == vr)?)
         };
+        if !self.model_exchange && self.exchange_run(false).is_err() {
+            return Some(Ok(f64::NAN));
+        }
         let mut x = vec![0.0; STATES.len()];
         let r = if list == 0 {
             self.continuous_states(&mut x)

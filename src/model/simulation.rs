@@ -356,6 +356,9 @@ impl Simulation {
                 }
                 run.state = state.clone();
                 run.outputs = *outputs;
+                // The saved outputs may predate an input set before the save:
+                // recompute them from the state and inputs on the next read.
+                run.stale = true;
                 Some(run)
             }
         };

@@ -9,6 +9,7 @@ import pytest
 from fmpy.fmi2 import fmi2FMUstate
 
 import fmu_slaves
+from fmpy.fmi1 import FMICallException
 
 OUTS = ('Q', 'A_min', 'gap_min', 'left.probe_ux', 'right.probe_uy', 'contact_force')
 
@@ -79,16 +80,17 @@ def test_damaged_truncated_and_foreign_bytes_are_refused_and_change_nothing(unpa
     cases.append(b'not an FMU state at all' * 10)
     for data in cases:
         assert deserialize_status(b, data) == 3  # fmi2Error
-        # The instance goes to the Error state; a fresh one proves nothing leaked into it.
+        # The instance is in the Error state now, where outputs may still be read:
+        # the refused bytes changed nothing. Then a fresh instance for the next case.
+        assert b.getReal([vr[n] for n in OUTS]) == before
         b.freeInstance()
         b, _ = fmu_slaves.started(unpacked, reals={'p_sub': 300.0})
         run(b, vr, 0.0, 3)
-        assert b.getReal([vr[n] for n in OUTS]) == before
     b.freeInstance()
     # A state of another FMU of this library (the tract) is refused by GUID.
     tract = fmu_slaves.unpack('VocalTract', tmp_path / 'tract')
     t, _ = fmu_slaves.started(tract)
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         t.deSerializeFMUstate(bytes(blob))
     a.freeInstance()
 
@@ -133,3 +135,82 @@ def test_the_airways_serialize_and_continue_bit_identically(name, inputs, tmp_pa
     assert deserialize_status(b, bytes(damaged)) == 3
     a.freeInstance()
     b.freeInstance()
+
+
+def test_outputs_after_a_restore_belong_to_the_restored_inputs(unpacked):
+    # A state saved right after an input change: its outputs are those of the new input.
+    a, vr = fmu_slaves.started(unpacked, reals={'p_sub': 800.0})
+    run(a, vr, 0.0, 10)
+    a.setReal([vr['p_sub']], [300.0])
+    q300 = a.getReal([vr['Q']])[0]
+    saved = a.getFMUstate()
+    run(a, vr, 0.01, 2)
+    a.setFMUstate(saved)
+    assert a.getReal([vr['p_sub']]) == [300.0]
+    assert a.getReal([vr['Q']])[0] == q300
+    a.freeInstance()
+
+
+def test_a_model_exchange_state_round_trips_and_does_not_cross_interfaces(unpacked):
+    from fmpy.fmi2 import FMU2Model
+    d, md = unpacked
+    def me():
+        m = FMU2Model(guid=md.guid, unzipDirectory=d, modelIdentifier='VocalFold', instanceName='me')
+        m.instantiate()
+        m.setupExperiment(startTime=0.0)
+        m.enterInitializationMode()
+        m.setReal([md_vr(md, 'p_sub')], [800.0])
+        m.exitInitializationMode()
+        m.newDiscreteStates()
+        m.enterContinuousTimeMode()
+        return m
+    import ctypes
+    ptr = lambda x: x.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    a = me()
+    x = np.zeros(296)
+    a.getContinuousStates(ptr(x), 296)
+    x[:10] += 1e-5
+    a.setContinuousStates(ptr(x), 296)
+    a.setTime(0.002)
+    a.getContinuousStates(ptr(x), 296)  # as stored (x → q → x rounds)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    dx_a = np.zeros(296)
+    a.getDerivatives(ptr(dx_a), 296)
+    b = me()
+    b.setFMUstate(b.deSerializeFMUstate(blob))
+    xb, dx_b = np.zeros(296), np.zeros(296)
+    b.getContinuousStates(ptr(xb), 296)
+    b.getDerivatives(ptr(dx_b), 296)
+    assert np.array_equal(xb, x) and np.array_equal(dx_b, dx_a)
+    # ... and a Co-Simulation instance refuses it (and a CS state is refused by ME).
+    c, _ = fmu_slaves.started(unpacked)
+    with pytest.raises(FMICallException):
+        c.deSerializeFMUstate(blob)
+    cs_blob = fmu_slaves.started(unpacked)[0]
+    cs_bytes = cs_blob.serializeFMUstate(cs_blob.getFMUstate())
+    with pytest.raises(FMICallException):
+        a.deSerializeFMUstate(cs_bytes)
+    for inst in (a, b, c, cs_blob):
+        inst.freeInstance()
+
+
+def md_vr(md, name):
+    return next(v.valueReference for v in md.modelVariables if v.name == name)
+
+
+def test_co_simulation_reads_the_reduced_coordinates_or_nan(unpacked):
+    full, vr = fmu_slaves.started(unpacked, reals={'p_sub': 800.0})
+    full.doStep(0.0, 1e-3)
+    assert np.isnan(full.getReal([vr['left.q[1]']])[0])  # no reduced basis: NaN, not an error
+    full.doStep(1e-3, 1e-3)  # ... and the instance goes on
+    reduced, _ = fmu_slaves.slave(unpacked)
+    reduced.setupExperiment(startTime=0.0)
+    reduced.enterInitializationMode()
+    reduced.setInteger([vr['reduction']], [1])
+    reduced.setReal([vr['p_sub']], [800.0])
+    reduced.exitInitializationMode()
+    reduced.doStep(0.0, 1e-3)
+    q = reduced.getReal([vr['left.q[1]'], vr['der(left.qdot[1])']])
+    assert all(np.isfinite(q)) and q[0] != 0.0
+    full.freeInstance()
+    reduced.freeInstance()
