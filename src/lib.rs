@@ -1,13 +1,16 @@
 //! VocalFold: a finite-element model of the human vocal folds exported as an
-//! FMI 2.0 Co-Simulation FMU. The data flow, top to bottom:
+//! FMI 2.0 FMU (Co-Simulation; Model Exchange on the reduced fold). The data
+//! flow, top to bottom:
 //!
 //! geometry (layer profile) → mesh (section triangles, extruded tetrahedra, node
 //! sets) → material (transversely isotropic D, fibre stress laws) → element (tri3
 //! plane strain and 2.5D sections, tet4; stiffness, mass, fibre-stress stiffness)
 //! → assembly (sparse K, M, fibre matrices per layer) → solver (Cholesky, Newmark,
-//! modal eigen-solutions) + glottis (coronal slices, Bernoulli flow) + contact
-//! (implicit penalty) → model (fold, pair, fibre-stress growth, onset analysis,
-//! simulation by value reference) → fmi2 (C ABI) → packaging (`vocalfold package`).
+//! diagonal Newmark, modal eigen-solutions) + glottis (coronal slices, Bernoulli
+//! flow) + contact (implicit penalty) → model (fold with full-order or reduced
+//! dynamics, pair, fibre-stress growth, onset analysis, simulation by value
+//! reference, Model Exchange, FMU state as bytes) → fmi2 (C ABI) → packaging
+//! (`vocalfold package`).
 //! `modal` is the modal analysis of one fold in 2D or 3D; `acoustics` holds the
 //! airways (wave-reflection tubes, lip radiation) behind VocalTract.fmu and
 //! Lungs.fmu. modelDescription/*.xml is the one source of every variable and its

@@ -1,6 +1,7 @@
 //! The FMI 2.0 C interface: the only module with `unsafe`. It is thin: C types,
-//! the call-order state machine, the logger, resource-URI parsing, an instance
-//! that forwards to `model::Simulation`, and the 44 exported functions.
+//! the call-order state machine (Co-Simulation and Model Exchange), the logger,
+//! resource-URI parsing, the byte form of FMU states, an instance that forwards
+//! to the model behind the `FmuModel` trait, and the 44 exported functions.
 
 pub mod exports;
 pub mod instance;
