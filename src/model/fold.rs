@@ -9,7 +9,7 @@
 //! medial flexibility (`response`), never through the integrator's state.
 
 use super::reduction::{BasisKind, ReducedBasis};
-use super::tension::{FibreSection, FibreTension};
+use super::tension::{FibreSection, FibreTension, LayerTension};
 use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices};
 use crate::element::tri3::ZModes;
 use crate::geometry::LayerProfile;
@@ -57,6 +57,8 @@ pub enum FoldDynamics {
     Reduced {
         integrator: ModalNewmark,
         basis: Arc<ReducedBasis>,
+        /// The fibre-stress growth, one stress per layer (if on).
+        tension: Option<Arc<LayerTension>>,
     },
 }
 
@@ -153,6 +155,13 @@ impl Fold {
                     .total_cmp(&(medial_ref[b][0] - x_probe).abs())
             })
             .ok_or("the mesh has no medial surface")?;
+        let section = FibreSection {
+            per_node,
+            weights,
+            laws: spec.fibre,
+            eps0: spec.elongation,
+            length: l,
+        };
         let tension = spec.dynamic_tension.then(|| {
             let eqs = mesh
                 .triangles
@@ -171,27 +180,29 @@ impl Fold {
                 .map(|t| 0.5 * mesh.twice_area(t))
                 .collect();
             let layers = mesh.layers.iter().map(|&l| l as usize).collect();
-            FibreTension::new(
-                eqs,
-                areas,
-                layers,
-                FibreSection {
-                    per_node,
-                    weights,
-                    laws: spec.fibre,
-                    eps0: spec.elongation,
-                    length: l,
-                },
-            )
+            FibreTension::new(eqs, areas, layers, section)
         });
         let dynamics = match spec.reduced_modes {
             None => FoldDynamics::Full(integrator),
             Some((n_modes, kind)) => {
                 let loaded: Vec<usize> = medial_eqs.iter().flat_map(|e| [e[0], e[1]]).collect();
                 let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes, kind)?;
+                let layer_tension = spec.dynamic_tension.then(|| {
+                    let mut area = [0.0; 3];
+                    for (t, &layer) in mesh.layers.iter().enumerate() {
+                        area[layer as usize] += 0.5 * mesh.twice_area(t);
+                    }
+                    Arc::new(LayerTension::new(
+                        &basis.psi,
+                        &matrices.fibre,
+                        area,
+                        &section,
+                    ))
+                });
                 FoldDynamics::Reduced {
                     integrator: ModalNewmark::new(Arc::new(basis.lambda.clone()), spec.damping),
                     basis: Arc::new(basis),
+                    tension: layer_tension,
                 }
             }
         };
@@ -335,16 +346,13 @@ impl Fold {
                     t.add_forces(u, out);
                 }
             }
-            FoldDynamics::Reduced { basis, .. } => {
-                // Ψ_mᵀ f_m, then Ψᵀ of the tension forces at u = Ψ q.
+            FoldDynamics::Reduced { basis, tension, .. } => {
+                // Ψ_mᵀ f_m, then the per-layer fibre-stress growth in reduced coordinates.
                 out.fill(0.0);
                 dense::mul_transpose_add(basis.medial.as_slice(), medial, out);
-                if let Some(t) = &self.tension {
-                    let [full_u, full_f] = &mut self.scratch;
-                    dense::mul(basis.psi.as_slice(), full_u.len(), u, full_u);
-                    full_f.fill(0.0);
-                    t.add_forces(full_u, full_f);
-                    dense::mul_transpose_add(basis.psi.as_slice(), full_f, out);
+                if let Some(t) = tension {
+                    let work = &mut self.scratch[0][..out.len()];
+                    t.add_forces(u, out, work);
                 }
             }
         }
@@ -397,9 +405,7 @@ impl Fold {
                 }
             }
             FoldDynamics::Reduced { basis, .. } => {
-                for (k, o) in out.iter_mut().enumerate() {
-                    *o = row_dot(&basis.medial, 2 * k + 1, u);
-                }
+                dense::mul(basis.contact.as_slice(), basis.contact.nrows(), u, out);
             }
         }
     }
@@ -451,7 +457,9 @@ impl Fold {
         }
         let (dt, columns) = match &mut self.dynamics {
             FoldDynamics::Full(nm) => nm.response_columns(dt, &self.contact_eqs)?,
-            FoldDynamics::Reduced { integrator, basis } => {
+            FoldDynamics::Reduced {
+                integrator, basis, ..
+            } => {
                 let (dt, inv) = integrator.factor_for(dt)?;
                 (dt, reduced_columns(basis, &inv))
             }

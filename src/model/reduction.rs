@@ -28,6 +28,8 @@ pub struct ReducedBasis {
     pub lambda: Vec<f64>,
     /// Rows of Ψ at the medial (U, V) equations, node-major (2m × N).
     pub medial: DMatrix<f64>,
+    /// Its V rows, where contact acts (m × N).
+    pub contact: DMatrix<f64>,
     /// Free-vibration modes kept, and static vectors added.
     pub n_modes: usize,
     pub n_static: usize,
@@ -131,10 +133,12 @@ impl ReducedBasis {
         }
         let count = lambda.len();
         let medial = DMatrix::from_fn(medial_eqs.len(), count, |i, j| psi[(medial_eqs[i], j)]);
+        let contact = DMatrix::from_fn(medial_eqs.len() / 2, count, |k, j| medial[(2 * k + 1, j)]);
         Ok(Self {
             psi,
             lambda,
             medial,
+            contact,
             n_modes,
             n_static: keep.len(),
         })

@@ -125,6 +125,71 @@ impl FibreTension {
     }
 }
 
+/// The fibre-stress growth of a reduced fold, one stress per layer: each layer
+/// carries the stress of its area-weighted mean fibre strain
+/// ē_l = qᵀ R_l q / (2 L A_l), R_l = Ψᵀ G_l Ψ with G_l the layer's fibre matrix
+/// (the assembled Gₑ of `FibreTension`), and adds −Δσ_l R_l q. The per-element
+/// law of the full-order fold needs u = Ψq on every DOF and Ψᵀf back, O(n·N) a
+/// step; this costs 3 N² and does not grow with the mesh. It is the fibre model
+/// of body–cover models (one stress per layer; Titze & Story 2002) and an
+/// approximation of the per-element one, measured in README (Reduced folds).
+#[derive(Debug, Clone)]
+pub struct LayerTension {
+    /// R_l (N × N), column-major, per layer.
+    r: [nalgebra::DMatrix<f64>; 3],
+    /// Layer areas A_l [m²].
+    area: [f64; 3],
+    laws: [FibreStress; 3],
+    sigma0: [f64; 3],
+    eps0: f64,
+    length: f64,
+}
+
+impl LayerTension {
+    /// From the reduced basis Ψ (n × N), the layers' fibre matrices and areas.
+    pub fn new(
+        psi: &nalgebra::DMatrix<f64>,
+        fibre: &[crate::assembly::SymMatrix; 3],
+        area: [f64; 3],
+        section: &FibreSection,
+    ) -> Self {
+        let r = [0, 1, 2].map(|l| {
+            let mut gpsi = nalgebra::DMatrix::zeros(psi.nrows(), psi.ncols());
+            for j in 0..psi.ncols() {
+                let mut y = vec![0.0; psi.nrows()];
+                fibre[l].mul_add(psi.column(j).as_slice(), 1.0, &mut y);
+                gpsi.set_column(j, &nalgebra::DVector::from_vec(y));
+            }
+            let r = psi.transpose() * gpsi;
+            (&r + r.transpose()) * 0.5
+        });
+        Self {
+            r,
+            area,
+            laws: section.laws,
+            sigma0: [0, 1, 2].map(|l| section.laws[l].stress(section.eps0)),
+            eps0: section.eps0,
+            length: section.length,
+        }
+    }
+
+    /// Adds −Δσ_l R_l q of every layer to `out`; `work` holds N values.
+    pub fn add_forces(&self, q: &[f64], out: &mut [f64], work: &mut [f64]) {
+        for l in 0..3 {
+            if self.area[l] <= 0.0 {
+                continue;
+            }
+            crate::solver::dense::mul(self.r[l].as_slice(), q.len(), q, work);
+            let quad: f64 = q.iter().zip(work.iter()).map(|(a, b)| a * b).sum();
+            let e_bar = quad / (2.0 * self.length * self.area[l]);
+            let d_sigma = self.laws[l].stress(self.eps0 + e_bar) - self.sigma0[l];
+            for (o, w) in out.iter_mut().zip(work.iter()) {
+                *o -= d_sigma * w;
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,6 +203,67 @@ mod tests {
         weights: &[f64; 3],
     ) -> nalgebra::SMatrix<f64, N, N> {
         simplex_mass_weighted::<N>(N / 3, area / 12.0, weights)
+    }
+
+    #[test]
+    fn the_layer_force_is_minus_the_gradient_of_the_layer_energy() {
+        // W(q) = Σ_l A_l L ∫₀^ē_l (σ_l(ε₀ + e) − σ_l(ε₀)) de with ē_l = qᵀR_l q/(2 L A_l):
+        // a random symmetric positive R per layer, against central differences of W.
+        use nalgebra::DMatrix;
+        let n = 5;
+        let laws = [
+            FibreStress::passive(FibreLaw::MUCOSA),
+            FibreStress::passive(FibreLaw::LIGAMENT),
+            FibreStress::passive(FibreLaw::MUCOSA),
+        ];
+        let (length, eps0, area) = (0.014, -0.05, [2e-6, 3e-6, 5e-6]);
+        let r = [0.3, 0.7, 1.1].map(|s: f64| {
+            let a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) as f64 * s).sin());
+            &a * a.transpose() * 1e-6 + DMatrix::identity(n, n) * 1e-7
+        });
+        let t = LayerTension {
+            r: r.clone(),
+            area,
+            laws,
+            sigma0: [0, 1, 2].map(|l| laws[l].stress(eps0)),
+            eps0,
+            length,
+        };
+        let q: Vec<f64> = (0..n).map(|i| 1e-3 * (1.0 + i as f64).cos()).collect();
+        let energy = |q: &[f64]| {
+            let v = nalgebra::DVector::from_column_slice(q);
+            (0..3)
+                .map(|l| {
+                    let e_bar = (v.transpose() * &r[l] * &v)[(0, 0)] / (2.0 * length * area[l]);
+                    let (steps, s0) = (2000, laws[l].stress(eps0));
+                    let h = e_bar / steps as f64;
+                    let f = |e: f64| laws[l].stress(eps0 + e) - s0;
+                    let mut sum = f(0.0) + f(e_bar);
+                    for k in 1..steps {
+                        sum += if k % 2 == 1 { 4.0 } else { 2.0 } * f(k as f64 * h);
+                    }
+                    area[l] * length * sum * h / 3.0
+                })
+                .sum::<f64>()
+        };
+        let mut f = vec![0.0; n];
+        let mut work = vec![0.0; n];
+        t.add_forces(&q, &mut f, &mut work);
+        let scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(scale > 0.0);
+        for i in 0..n {
+            let h = 1e-8;
+            let (mut up, mut dn) = (q.clone(), q.clone());
+            up[i] += h;
+            dn[i] -= h;
+            let grad = (energy(&up) - energy(&dn)) / (2.0 * h);
+            assert!(
+                (f[i] + grad).abs() < 1e-5 * scale,
+                "{i}: {} vs {}",
+                f[i],
+                -grad
+            );
+        }
     }
 
     #[test]
