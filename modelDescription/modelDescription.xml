@@ -162,7 +162,7 @@
     <!-- index 67 -->
     <ScalarVariable name="elongation" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="Longitudinal strain of the folds relative to fold_length (posture): sets the fibre stress of each layer through its law and the length L0 (1 + elongation) = 1.54 cm at the default, calibrated (README, Calibration)."><Real unit="1" start="-0.04" min="-0.4" max="0.6"/></ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="dynamic_tension" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="Let the fibre stress grow with the fold&#x27;s own deformation (the averaged Green strain of each fibre; Titze 1989): makes pitch rise with amplitude and pressure."><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="dynamic_tension" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="Let the fibre stress grow with the fold&#x27;s own deformation (Titze 1989): each layer carries the stress of its area-weighted mean fibre Green strain (one stress per layer, as in body-cover models, Titze and Story 2002); makes pitch rise with amplitude and pressure."><Boolean start="true"/></ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="contact_stiffness" valueReference="162" causality="parameter" variability="fixed" initial="exact" description="Penalty stiffness of fold-fold contact per unit area, solved implicitly in each step (README, Contact)."><Real unit="Pa/m" start="100000000.0" min="100000.0" max="100000000000.0"/></ScalarVariable>
     <!-- index 70 -->

@@ -24,11 +24,10 @@ fn params(reduction: i32, n_modes: i32, mesh: f64) -> vocalfold::model::Paramete
 }
 
 fn run(reduction: i32, n_modes: i32, mesh: f64, p_sub: f64, t: f64, h: f64) -> Vec<[f64; 4]> {
+    // With the fibre-stress growth on (the default): both folds carry one fibre
+    // stress per layer, the reduced one through R_l = Ψᵀ G_l Ψ.
     let mut sim = Simulation::new(None);
-    // The reduced fold carries one fibre stress per layer, the full-order one a stress
-    // per element (tests/reduced_fold's subject is the reduction; the layer law has
-    // its own test in model::tension): both without the fibre-stress growth here.
-    sim.set_boolean(vr::DYNAMIC_TENSION, false).unwrap();
+    assert!(sim.params.dynamic_tension);
     sim.set_real(vr::MESH_SIZE, mesh).unwrap();
     sim.set_integer(vr::REDUCTION, reduction).unwrap();
     sim.set_integer(vr::N_MODES, n_modes).unwrap();

@@ -9,7 +9,7 @@
 //! medial flexibility (`response`), never through the integrator's state.
 
 use super::reduction::{BasisKind, ReducedBasis};
-use super::tension::{FibreSection, FibreTension, LayerTension};
+use super::tension::{FibreSection, LayerTension};
 use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices};
 use crate::element::tri3::ZModes;
 use crate::geometry::LayerProfile;
@@ -100,10 +100,11 @@ pub struct Fold {
     contact_eqs: Vec<usize>,
     /// Index (in the medial list) of the probe node.
     probe: usize,
-    tension: Option<FibreTension>,
+    /// The full-order fold's fibre-stress growth (a reduced fold holds its own).
+    tension: Option<LayerTension>,
     response: Option<Arc<Response>>,
-    /// Work vectors of the reduced fold's tension (u = Ψ q and its forces).
-    scratch: [Vec<f64>; 2],
+    /// Work vector of the fibre-stress growth (one value per coordinate).
+    work: Vec<f64>,
 }
 
 impl Fold {
@@ -119,19 +120,11 @@ impl Fold {
             other => return Err(format!("the dynamic fold has no {other:?} section model")),
         };
         let dofs = DofMap::new(mesh.nodes.len(), per_node, &mesh.fixed_nodes);
-        let (matrices, weights): (FoldMatrices, [f64; 3]) = if per_node == 3 {
-            let z = ZModes::clamped(l);
-            (
-                tri_section_matrices(&mesh, &dofs, &spec.materials, &z),
-                z.fibre_weights(),
-            )
+        let matrices: FoldMatrices = if per_node == 3 {
+            tri_section_matrices(&mesh, &dofs, &spec.materials, &ZModes::clamped(l))
         } else {
             // u, v ∝ sin(πz/L): plane strain and string term weighted by ∫ sin² = L/2.
-            let k2 = (std::f64::consts::PI / l).powi(2) * l / 2.0;
-            (
-                tri_matrices(&mesh, &dofs, &spec.materials, l, l / 2.0, true),
-                [k2, k2, 0.0],
-            )
+            tri_matrices(&mesh, &dofs, &spec.materials, l, l / 2.0, true)
         };
         let prestress = [0, 1, 2].map(|i| spec.fibre[i].stress(spec.elongation));
         let k = matrices.stiffness_with_prestress(&prestress);
@@ -156,46 +149,26 @@ impl Fold {
             })
             .ok_or("the mesh has no medial surface")?;
         let section = FibreSection {
-            per_node,
-            weights,
             laws: spec.fibre,
             eps0: spec.elongation,
             length: l,
         };
-        let tension = spec.dynamic_tension.then(|| {
-            let eqs = mesh
-                .triangles
-                .iter()
-                .map(|t| {
-                    std::array::from_fn(|k| {
-                        if k < 3 * per_node {
-                            dofs.eq(t[k / per_node], k % per_node)
-                        } else {
-                            None
-                        }
-                    })
-                })
-                .collect();
-            let areas = (0..mesh.triangles.len())
-                .map(|t| 0.5 * mesh.twice_area(t))
-                .collect();
-            let layers = mesh.layers.iter().map(|&l| l as usize).collect();
-            FibreTension::new(eqs, areas, layers, section)
-        });
+        let mut layer_area = [0.0; 3];
+        for (t, &layer) in mesh.layers.iter().enumerate() {
+            layer_area[layer as usize] += 0.5 * mesh.twice_area(t);
+        }
+        let tension = (spec.dynamic_tension && spec.reduced_modes.is_none())
+            .then(|| LayerTension::full(&matrices.fibre, layer_area, &section));
         let dynamics = match spec.reduced_modes {
             None => FoldDynamics::Full(integrator),
             Some((n_modes, kind)) => {
                 let loaded: Vec<usize> = medial_eqs.iter().flat_map(|e| [e[0], e[1]]).collect();
                 let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes, kind)?;
                 let layer_tension = spec.dynamic_tension.then(|| {
-                    let mut area = [0.0; 3];
-                    for (t, &layer) in mesh.layers.iter().enumerate() {
-                        area[layer as usize] += 0.5 * mesh.twice_area(t);
-                    }
-                    Arc::new(LayerTension::new(
+                    Arc::new(LayerTension::reduced(
                         &basis.psi,
                         &matrices.fibre,
-                        area,
+                        layer_area,
                         &section,
                     ))
                 });
@@ -206,7 +179,10 @@ impl Fold {
                 }
             }
         };
-        let n = dofs.n_free();
+        let n_coords = match &dynamics {
+            FoldDynamics::Full(_) => dofs.n_free(),
+            FoldDynamics::Reduced { basis, .. } => basis.size(),
+        };
         Ok(Self {
             contact_eqs: medial_eqs.iter().map(|e| e[1]).collect(),
             medial_ref,
@@ -214,7 +190,7 @@ impl Fold {
             probe,
             tension,
             response: None,
-            scratch: [vec![0.0; n], vec![0.0; n]],
+            work: vec![0.0; n_coords],
             mesh,
             dofs,
             dynamics,
@@ -343,7 +319,7 @@ impl Fold {
                     out[e[1]] = f[1];
                 }
                 if let Some(t) = &self.tension {
-                    t.add_forces(u, out);
+                    t.add_forces(u, out, &mut self.work);
                 }
             }
             FoldDynamics::Reduced { basis, tension, .. } => {
@@ -351,8 +327,7 @@ impl Fold {
                 out.fill(0.0);
                 dense::mul_transpose_add(basis.medial.as_slice(), medial, out);
                 if let Some(t) = tension {
-                    let work = &mut self.scratch[0][..out.len()];
-                    t.add_forces(u, out, work);
+                    t.add_forces(u, out, &mut self.work);
                 }
             }
         }

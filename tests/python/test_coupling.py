@@ -86,17 +86,25 @@ def test_subglottal_resonances_in_the_published_ranges(k, lo, hi, request):
 
 def test_pressure_port_coupling_diverges_and_wave_ports_do_not():
     # The tract's glottal-end pressure fed to p_supra one step late: a loop of gain
-    # |dQ/dp_supra| Z_tract > 1 (COUPLING.md). Within 50 ms the flow swings past ±1 L/s
-    # (or the fold leaves its range); the same system through wave ports stays bounded.
+    # |dQ/dp_supra| Z_tract > 1 (COUPLING.md). The flow and p_supra swing at the top of
+    # the band and grow (or the fold leaves its range); the same system through wave
+    # ports stays bounded and smooth.
     # Over 30 ms: the pressure-port loop diverges in about 20 ms, while the wave-coupled
     # /a/ at 800 Pa leaves the linear fold's range only later, after 35-100 ms depending
     # on dt (a physical limit, issue 6; its own strict xfail below).
+    # The signature of that divergence (COUPLING.md): energy at the top of the band and
+    # supraglottal pressures of tens of kPa; through wave ports, neither.
+    def high_band_share(q):
+        f = np.fft.rfftfreq(len(q), 1 / voice.FS)
+        power = np.abs(np.fft.rfft(q - np.mean(q))) ** 2
+        return power[f > 10e3].sum() / power.sum()
     p = voice.couple('a', 800, 0.03, ports='pressure', keep_partial=True)
-    assert p['error'] is not None or np.max(np.abs(p['Q'])) > 1e-3
-    assert np.max(np.abs(p['Q'])) > 1e-3 or np.max(np.abs(p['p_supra_glottis'])) > 1e4
+    assert p['error'] is not None or (np.max(np.abs(p['p_supra_glottis'])) > 1e4
+                                      and high_band_share(p['Q']) > 0.5)
     w = voice.couple('a', 800, 0.03, keep_partial=True)
     assert w['error'] is None
     assert np.max(np.abs(w['Q'])) < 1e-3 and np.max(np.abs(w['p_supra_glottis'])) < 1e4
+    assert high_band_share(w['Q']) < 1e-3
 
 
 def test_simulate_ssp_gives_the_scripted_flow_to_round_off():
