@@ -51,10 +51,6 @@ impl Simulation {
         self.run = None;
     }
 
-    pub fn is_model_exchange(&self) -> bool {
-        self.model_exchange
-    }
-
     /// The run, checked to have the state count modelDescription.xml declares.
     /// Co-Simulation may read the states of a reduced run of that size; only
     /// Model Exchange sets them.

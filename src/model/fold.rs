@@ -297,17 +297,6 @@ impl Fold {
         }
     }
 
-    /// The displacement of every free DOF for the state `u` (u itself, or Ψ q).
-    pub fn dof_displacements(&self, u: &[f64]) -> Vec<f64> {
-        match &self.dynamics {
-            FoldDynamics::Full(_) => u.to_vec(),
-            FoldDynamics::Reduced { basis, .. } => (&basis.psi
-                * nalgebra::DVector::from_column_slice(u))
-            .as_slice()
-            .to_vec(),
-        }
-    }
-
     /// The generalized load of medial nodal forces `medial` (node-major (x, y),
     /// from `add_pressure_forces`) and of the fibre-stress growth at `u`, into `out`.
     pub fn generalized_forces(&mut self, u: &[f64], medial: &[f64], out: &mut [f64]) {
@@ -335,7 +324,8 @@ impl Fold {
 
     /// The largest |displacement| of a DOF the state moves, and where, for the
     /// blow-up check: every DOF of a full fold, the medial nodes of a reduced one.
-    pub fn max_displacement(&self, u: &[f64]) -> (f64, String) {
+    /// Returns (|u| max [m], its equation; `describe_equation` names it).
+    pub fn max_displacement(&self, u: &[f64]) -> (f64, usize) {
         let (eq, umax) = match &self.dynamics {
             FoldDynamics::Full(_) => largest(u.iter().cloned()),
             FoldDynamics::Reduced { .. } => {
@@ -345,7 +335,7 @@ impl Fold {
                 (self.medial_eqs[k / 2][k % 2], v)
             }
         };
-        (umax, self.describe_equation(eq))
+        (umax, eq)
     }
 
     /// Reference positions of the medial nodes, inferior → superior [m].

@@ -517,7 +517,6 @@ impl VocalFoldPair {
         // flow moved 5 % per halving of Δt); with u* it is second order and its
         // measures move < 0.2 % from Δt to Δt/8 (README, Verification).
         let predicted = &mut self.predicted;
-        predicted.time = s.time + dt;
         for (p, f) in predicted.folds.iter_mut().zip(&s.folds) {
             p.u.clear();
             p.u.extend(
@@ -618,14 +617,14 @@ impl VocalFoldPair {
         for (side, name) in [(LEFT, "left"), (RIGHT, "right")] {
             let st = &s.folds[side];
             let finite = st.u.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
-            let (umax, place) = self.folds[side].max_displacement(&st.u);
+            let (umax, eq) = self.folds[side].max_displacement(&st.u);
             if !finite || umax > self.blowup_limit {
                 return Err(ModelError::Diverged(format!(
                     "the {name} fold blew up at t = {:.6} s: max |u| = {umax:.3e} m (limit {:.3e} m, half the fold depth) \
                      in {}{}",
                     s.time,
                     self.blowup_limit,
-                    place,
+                    self.folds[side].describe_equation(eq),
                     if finite { "" } else { "; the state is not finite" }
                 )));
             }

@@ -243,9 +243,6 @@ impl Simulation {
         if let Some(v) = self.params.get_real(r) {
             return Ok(v);
         }
-        if let Some(v) = self.exchange_real(r) {
-            return v.map_err(|e| e.to_string());
-        }
         let o = self.outputs().map_err(|e| e.to_string())?;
         Ok(match r {
             vr::Q => o.q,
@@ -261,7 +258,12 @@ impl Simulation {
             vr::WAVE_SUPRA_OUT => o.wave_supra_out,
             vr::P_SUB_GLOTTIS => o.p_sub,
             vr::P_SUPRA_GLOTTIS => o.p_supra,
-            _ => return Err(format!("value reference {r} is not a Real variable")),
+            // The Model Exchange states and derivatives: looked up only for the
+            // value references that are no output (outputs are read every step).
+            _ => match self.exchange_real(r) {
+                Some(v) => return v.map_err(|e| e.to_string()),
+                None => return Err(format!("value reference {r} is not a Real variable")),
+            },
         })
     }
 

@@ -118,27 +118,6 @@ impl LayerTension {
             }
         }
     }
-
-    /// The layers' mean fibre strains ē_l at `u` [-] (what sets their stresses).
-    pub fn mean_strains(&self, u: &[f64]) -> [f64; 3] {
-        let mut work = vec![0.0; u.len()];
-        [0, 1, 2].map(|l| {
-            if self.area[l] <= 0.0 {
-                return 0.0;
-            }
-            match &self.matrices {
-                LayerMatrices::Sparse(g) => {
-                    work.fill(0.0);
-                    g[l].mul_add(u, 1.0, &mut work);
-                }
-                LayerMatrices::Dense(r) => {
-                    crate::solver::dense::mul(r[l].as_slice(), u.len(), u, &mut work)
-                }
-            }
-            let quad: f64 = u.iter().zip(&work).map(|(a, b)| a * b).sum();
-            quad / (2.0 * self.length * self.area[l])
-        })
-    }
 }
 
 /// `a` without its stored zeros.

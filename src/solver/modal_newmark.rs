@@ -39,10 +39,6 @@ impl ModalNewmark {
         self.lambda.len()
     }
 
-    pub fn eigenvalues(&self) -> &[f64] {
-        &self.lambda
-    }
-
     /// 1/k̂ᵢ(Δt) and the Δt they are for (a cached Δt within 1e-9 is reused, as in `Newmark`).
     pub fn factor_for(&mut self, dt: f64) -> Result<(f64, Arc<Vec<f64>>), NewmarkError> {
         if !(dt.is_finite() && dt > 0.0) {
