@@ -105,17 +105,30 @@ struct Unknown {
     index: usize,
 }
 
-/// `left.probe_ux` → `LEFT_PROBE_UX`, `cover.E_p` → `COVER_E_P`.
+/// `left.probe_ux` → `LEFT_PROBE_UX`, `cover.E_p` → `COVER_E_P`; a one-letter
+/// lower-case component keeps its case apart: `left.polyp.c` → `LEFT_POLYP_C_LOWER`
+/// (beside `left.polyp.C` → `LEFT_POLYP_C`).
 fn const_name(name: &str) -> String {
-    name.chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_uppercase()
+    name.split('.')
+        .map(|part| {
+            let upper: String = part
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() {
+                        c.to_ascii_uppercase()
+                    } else {
+                        '_'
+                    }
+                })
+                .collect();
+            if part.len() == 1 && part.chars().all(|c| c.is_ascii_lowercase()) {
+                upper + "_LOWER"
             } else {
-                '_'
+                upper
             }
         })
-        .collect()
+        .collect::<Vec<_>>()
+        .join("_")
 }
 
 /// The generated items of one modelDescription: GUID, names, `vr`, `VARIABLES`.

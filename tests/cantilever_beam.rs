@@ -44,7 +44,7 @@ fn beam(nx: usize, ny: usize, nz: usize) -> Beam {
     let clamped: Vec<usize> = (0..mesh.per_level).collect();
     let dofs = DofMap::new(mesh.nodes.len(), 3, &clamped);
     let steel = TransverselyIsotropic::isotropic(E, 0.3, RHO);
-    let FoldMatrices { k, m, .. } = tet_matrices(&mesh, &dofs, &[steel; 3]);
+    let FoldMatrices { k, m, .. } = tet_matrices(&mesh, &dofs, &[steel; 4]);
     Beam { mesh, dofs, k, m }
 }
 

@@ -20,10 +20,11 @@ fn spec(dim: Dim, section_size: f64, z_size: f64, ap: ApModel) -> ModalSpec {
         dim,
         section_size,
         z_size,
-        materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
+        materials: p.region_materials(LEFT),
         length: p.posture_length(),
         ap,
         prestress: [0.0; 3],
+        polyp: None,
     }
 }
 
@@ -50,7 +51,7 @@ fn dense_and_sparse_eigensolvers_agree_to_1e_8() {
 fn the_2d_fundamental_against_the_3d_fold() {
     let profile = LayerProfile::default_profile();
     let p = Parameters::default();
-    let mats = [0, 1, 2].map(|l| p.material(LEFT, l));
+    let mats = p.region_materials(LEFT);
     let f2 = fold_modes(&profile, &spec(Dim::Two, 3e-4, 0.0, ApModel::String), 1)
         .unwrap()
         .modes
@@ -98,7 +99,7 @@ fn the_fourier_section_matches_the_3d_fold_between_diaphragms() {
     // the 3D fold with those end conditions is an independent discretisation of it.
     let profile = LayerProfile::default_profile();
     let p = Parameters::default();
-    let mats = [0, 1, 2].map(|l| p.material(LEFT, l));
+    let mats = p.region_materials(LEFT);
     let f2 = fold_modes(&profile, &spec(Dim::Two, 4e-4, 0.0, ApModel::Fourier), 3)
         .unwrap()
         .modes

@@ -19,7 +19,7 @@ fn undamped_unforced_newmark_conserves_energy_over_1000_steps() {
     let mesh = mesh_section(&profile, 4e-4).unwrap();
     let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
     let defaults = Parameters::default();
-    let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
+    let mats = defaults.region_materials(LEFT);
     let FoldMatrices { k, m, .. } = tri_matrices(&mesh, &dofs, &mats, 0.014, 0.014, true);
     let n = k.n();
     // A smooth initial displacement (lateral bulge of the medial region), at rest.
@@ -136,7 +136,7 @@ fn stepping_two_systems_together_equals_stepping_each_alone() {
     let mesh = mesh_section(&profile, 6e-4).unwrap();
     let dofs = DofMap::new(mesh.nodes.len(), 2, &mesh.fixed_nodes);
     let defaults = Parameters::default();
-    let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
+    let mats = defaults.region_materials(LEFT);
     let FoldMatrices { k, m, .. } = tri_matrices(&mesh, &dofs, &mats, 0.014, 0.014, true);
     let n = k.n();
     let damping = Rayleigh {

@@ -44,7 +44,7 @@ fn a_uniform_fibre_stress_gives_the_ideal_string_frequency_in_2d_and_3d() {
     let section = mesh_section(&profile, 6e-4).unwrap();
     // 2D clamped section: K_σ = σ Σ G_l; with no elasticity its lowest mode is the string's.
     let dofs = DofMap::new(section.nodes.len(), 3, &section.fixed_nodes);
-    let fm = tri_section_matrices(&section, &dofs, &[limp(); 3], &ZModes::clamped(length));
+    let fm = tri_section_matrices(&section, &dofs, &[limp(); 4], &ZModes::clamped(length));
     let k = fm.stiffness_with_prestress(&[sigma; 3]);
     let f2 = lowest_modes(&k, &fm.m, 1).unwrap().frequencies_hz()[0];
     assert!(
@@ -54,7 +54,7 @@ fn a_uniform_fibre_stress_gives_the_ideal_string_frequency_in_2d_and_3d() {
     // 3D: the same prestress on tetrahedra, clamped ends; converges to the string from above.
     let tets = extrude(&section, length, 16);
     let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
-    let fm = tet_matrices(&tets, &dofs, &[limp(); 3]);
+    let fm = tet_matrices(&tets, &dofs, &[limp(); 4]);
     let k = fm.stiffness_with_prestress(&[sigma; 3]);
     let f3 = lowest_modes(&k, &fm.m, 1).unwrap().frequencies_hz()[0];
     assert!(
@@ -119,7 +119,8 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
     let fold = Fold::build(&FoldSpec {
         profile: &profile,
         mesh_size: 3e-4,
-        materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
+        materials: p.region_materials(LEFT),
+        polyp: None,
         fibre: [0, 1, 2].map(|l| p.fibre_stress(LEFT, l)),
         elongation: p.elongation,
         length: p.posture_length(),

@@ -21,8 +21,7 @@ fn free_fold() -> (vocalfold::mesh::TetMesh, DofMap) {
 fn an_unconstrained_fold_has_exactly_six_rigid_body_modes() {
     let (mesh, dofs) = free_fold();
     let p = Parameters::default();
-    let FoldMatrices { k, m, .. } =
-        tet_matrices(&mesh, &dofs, &[0, 1, 2].map(|l| p.material(LEFT, l)));
+    let FoldMatrices { k, m, .. } = tet_matrices(&mesh, &dofs, &p.region_materials(LEFT));
     let dense = dense_modes(&k, &m, 8).unwrap();
     let f = dense.frequencies_hz();
     eprintln!("free-free: {f:.4?} Hz ({} DOFs)", k.n());
@@ -54,7 +53,7 @@ fn an_unconstrained_fold_has_exactly_six_rigid_body_modes() {
 fn linear_fields_are_in_equilibrium_at_interior_nodes() {
     let (mesh, dofs) = free_fold();
     let p = Parameters::default();
-    let one = [p.material(LEFT, 0); 3]; // one material: a linear field is in equilibrium
+    let one = [p.material(LEFT, 0); 4]; // one material: a linear field is in equilibrium
     let k = tet_matrices(&mesh, &dofs, &one).k;
     // Interior: not on z = 0, z = L, nor on the section's boundary loop.
     let section = mesh_section(&LayerProfile::default_profile(), 1.2e-3).unwrap();

@@ -18,7 +18,7 @@ fn linear_fields_are_in_equilibrium_at_interior_nodes() {
     let mats = [0, 1, 2].map(|layer| defaults.material(LEFT, layer));
     // One material for a single-material patch: a linear field is only in equilibrium
     // across an interface when the stress is continuous, i.e. the same material.
-    let one = [mats[0]; 3];
+    let one = [mats[0]; 4];
     let k = tri_matrices(&mesh, &dofs, &one, 0.014, 0.014, false).k;
 
     // Boundary nodes: those on an edge used by one triangle only.

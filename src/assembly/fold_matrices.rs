@@ -8,6 +8,10 @@ use crate::material::TransverselyIsotropic;
 use crate::mesh::{Layer, TetMesh, TriMesh};
 use nalgebra::SMatrix;
 
+/// The material of each region, indexed by `Layer as usize` (cover, ligament,
+/// body, polyp).
+pub type RegionMaterials = [TransverselyIsotropic; Layer::COUNT];
+
 /// The matrices of one fold on one pattern. A longitudinal prestress σ_l in
 /// layer l adds σ_l G_l to the stiffness (`stiffness_with_prestress`).
 #[derive(Debug, Clone)]
@@ -71,7 +75,7 @@ fn assemble_fold<const V: usize, const N: usize>(
 pub fn tri_matrices(
     mesh: &TriMesh,
     dofs: &DofMap,
-    materials: &[TransverselyIsotropic; 3],
+    materials: &RegionMaterials,
     length: f64,
     thickness: f64,
     ap_term: bool,
@@ -102,7 +106,7 @@ pub fn tri_matrices(
 pub fn tri_section_matrices(
     mesh: &TriMesh,
     dofs: &DofMap,
-    materials: &[TransverselyIsotropic; 3],
+    materials: &RegionMaterials,
     z: &tri3::ZModes,
 ) -> FoldMatrices {
     let d: Vec<_> = materials.iter().map(|m| m.stiffness_3d()).collect();
@@ -119,11 +123,7 @@ pub fn tri_section_matrices(
 }
 
 /// 3D: Bᵀ D B V with the transversely isotropic D of each tetrahedron's layer.
-pub fn tet_matrices(
-    mesh: &TetMesh,
-    dofs: &DofMap,
-    materials: &[TransverselyIsotropic; 3],
-) -> FoldMatrices {
+pub fn tet_matrices(mesh: &TetMesh, dofs: &DofMap, materials: &RegionMaterials) -> FoldMatrices {
     let d: Vec<_> = materials.iter().map(|m| m.stiffness_3d()).collect();
     let coords = |e: usize| mesh.tets[e].map(|n| mesh.nodes[n]);
     assemble_fold(

@@ -6,5 +6,7 @@ mod fold_matrices;
 mod pattern;
 
 pub use dof_map::DofMap;
-pub use fold_matrices::{tet_matrices, tri_matrices, tri_section_matrices, FoldMatrices};
+pub use fold_matrices::{
+    tet_matrices, tri_matrices, tri_section_matrices, FoldMatrices, RegionMaterials,
+};
 pub use pattern::{SparsePattern, SymMatrix};

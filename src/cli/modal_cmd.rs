@@ -2,7 +2,7 @@
 
 use super::CliResult;
 use crate::assembly::SymMatrix;
-use crate::mesh::{write_tet_vtu, write_vtu, VtuField};
+use crate::mesh::{write_tet_vtu, write_vtu, Layer, VtuField, DEFAULT_POLYP_INTERVALS};
 use crate::modal::{fold_modes, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal, ModalSpec};
 use crate::model::pair::load_profile;
 use crate::model::{Simulation, LEFT};
@@ -38,6 +38,16 @@ pub struct ModalArgs {
     /// Also write K, M (Matrix Market) and the mesh for outside tools to DIR.
     #[arg(long, value_name = "DIR")]
     pub export_matrices: Option<PathBuf>,
+    /// Intervals across the polyp's footprint (with `--set left.polyp=true`).
+    #[arg(long, default_value_t = DEFAULT_POLYP_INTERVALS)]
+    pub polyp_intervals: usize,
+    /// With a polyp set: mesh as for it but leave it off (the healthy fold on
+    /// the same mesh, the reference for the polyp's frequency shifts).
+    #[arg(long)]
+    pub healthy_reference: bool,
+    /// Write modes.json only (no VTU, no PNG): for studies of many cases.
+    #[arg(long)]
+    pub json_only: bool,
     /// Instead of one mesh: the convergence study (3D, section sizes 1.2 → 0.23 mm,
     /// z-size twice the section size), written as convergence.csv and convergence.json.
     #[arg(long)]
@@ -60,10 +70,13 @@ pub fn spec_from(
         dim,
         section_size: mesh_size,
         z_size,
-        materials: [0, 1, 2].map(|l| p.material(LEFT, l)),
+        materials: p.region_materials(LEFT),
         length: p.posture_length(),
         ap,
         prestress: p.prestress(LEFT),
+        polyp: p
+            .polyp_of(LEFT)
+            .map(|polyp| (polyp, DEFAULT_POLYP_INTERVALS, true)),
     }
 }
 
@@ -89,7 +102,16 @@ pub fn modal(a: &ModalArgs) -> CliResult {
             return Err(format!("--ap {other}: must be none, string, fourier or clamped").into())
         }
     };
-    let spec = spec_from(&sim, dim, a.mesh_size, a.z_size, ap);
+    let mut spec = spec_from(&sim, dim, a.mesh_size, a.z_size, ap);
+    if let Some((_, n, attach)) = spec.polyp.as_mut() {
+        if a.polyp_intervals < 2 {
+            return Err(format!("--polyp-intervals {}: must be ≥ 2", a.polyp_intervals).into());
+        }
+        *n = a.polyp_intervals;
+        *attach = !a.healthy_reference;
+    } else if a.healthy_reference {
+        return Err("--healthy-reference needs a polyp to mesh for (--set left.polyp=true)".into());
+    }
     let r = fold_modes(&profile, &spec, a.modes)?;
     let f = r.modes.frequencies_hz();
     println!(
@@ -114,11 +136,30 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         "assembly_seconds": r.assembly_seconds,
         "solve_seconds": r.solve_seconds,
         "nnz_K": r.k.values().len(),
+        "healthy_reference": a.healthy_reference,
+        "polyp": spec.polyp.map(|(p, n, _)| {
+            let placed = p.place(&profile, spec.length);
+            // The 2D section stands for a polyp uniform along the fold length.
+            let mesh_mass = r.region_volume(Layer::Polyp) * p.rho;
+            serde_json::json!({
+                "A_m": p.a, "B_m": p.b, "C_m": p.c, "c_m": p.shift, "x_offset_m": p.x_offset,
+                "alpha": p.alpha, "rho_kg_m3": p.rho, "nu": p.nu,
+                "centre_x_m": placed.x0, "centre_z_m": placed.z0,
+                "footprint_intervals": n,
+                "mass_mesh_kg": mesh_mass,
+                "mass_exact_kg": if dim == Dim::Three { Some(placed.volume() * p.rho) } else { None },
+                "mass_two_thirds_pi_abc_rho_kg": p.nominal_volume() * p.rho,
+            })
+        }),
     });
     std::fs::write(
         a.out_dir.join("modes.json"),
         serde_json::to_string_pretty(&json)?,
     )?;
+    if a.json_only {
+        println!("wrote {}/modes.json", a.out_dir.display());
+        return Ok(());
+    }
     write_shapes_vtu(&a.out_dir.join("modes.vtu"), &r)?;
     let shapes: Vec<_> = (0..a.modes.min(4))
         .map(|i| r.mid_coronal_shape(i))

@@ -4,7 +4,10 @@
 //! y is the medial–lateral distance from the glottal midline. A fold occupies
 //! `medial(x) ≤ y ≤ depth` for `0 ≤ x ≤ thickness`.
 
+mod polyp;
 mod profile;
+
+pub use polyp::{closest_approach_x, PlacedPolyp, Polyp};
 
 pub use profile::{
     LayerProfile, PolyPiece, ProfileError, DEFAULT_PROFILE_JSON, PARABOLIC_PROFILE_JSON,

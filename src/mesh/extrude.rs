@@ -21,12 +21,21 @@ pub struct TetMesh {
     /// Number of node levels along z (nz + 1) and nodes per level.
     pub levels: usize,
     pub per_level: usize,
+    /// z of each node level [m].
+    pub zs: Vec<f64>,
 }
 
 impl TetMesh {
     /// Signed volume of tetrahedron `t`.
     pub fn volume(&self, t: usize) -> f64 {
         signed_volume(&self.tets[t].map(|i| self.nodes[i]))
+    }
+
+    /// The node level nearest to `z` [m].
+    pub fn level_nearest(&self, z: f64) -> usize {
+        (0..self.levels)
+            .min_by(|&a, &b| (self.zs[a] - z).abs().total_cmp(&(self.zs[b] - z).abs()))
+            .unwrap_or(0)
     }
 
     /// The node of 2D node `n` on z-level `k`.
@@ -46,13 +55,20 @@ pub fn signed_volume(p: &[[f64; 3]; 4]) -> f64 {
 /// Extrudes `section` over 0 ≤ z ≤ `length` in `nz` equal layers.
 pub fn extrude(section: &TriMesh, length: f64, nz: usize) -> TetMesh {
     assert!(nz >= 1 && length > 0.0);
+    let zs: Vec<f64> = (0..=nz).map(|k| length * k as f64 / nz as f64).collect();
+    extrude_levels(section, &zs)
+}
+
+/// Extrudes `section` through the node levels `zs` (strictly increasing; the
+/// first and last are the fixed anterior and posterior planes).
+pub fn extrude_levels(section: &TriMesh, zs: &[f64]) -> TetMesh {
+    assert!(zs.len() >= 2 && zs.windows(2).all(|w| w[1] > w[0]));
+    let nz = zs.len() - 1;
     let per_level = section.nodes.len();
     let levels = nz + 1;
-    let nodes: Vec<[f64; 3]> = (0..levels)
-        .flat_map(|k| {
-            let z = length * k as f64 / nz as f64;
-            section.nodes.iter().map(move |p| [p[0], p[1], z])
-        })
+    let nodes: Vec<[f64; 3]> = zs
+        .iter()
+        .flat_map(|&z| section.nodes.iter().map(move |p| [p[0], p[1], z]))
         .collect();
     let mut tets = Vec::with_capacity(3 * nz * section.triangles.len());
     let mut layers = Vec::with_capacity(tets.capacity());
@@ -99,6 +115,7 @@ pub fn extrude(section: &TriMesh, length: f64, nz: usize) -> TetMesh {
         medial,
         levels,
         per_level,
+        zs: zs.to_vec(),
     }
 }
 

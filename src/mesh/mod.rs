@@ -2,21 +2,34 @@
 //! extruded into tetrahedra (3D), their node sets, and VTU output for ParaView.
 
 mod extrude;
+mod fold_mesh;
+mod polyp_mesh;
 mod rectangle;
 mod section_mesher;
+mod stations;
 mod vtu;
 
-pub use extrude::{extrude, signed_volume, TetMesh};
+pub use extrude::{extrude, extrude_levels, signed_volume, TetMesh};
+pub use fold_mesh::{fold_section, fold_tets, PolypMeshing, DEFAULT_POLYP_INTERVALS};
+pub use polyp_mesh::{attach_polyp_3d, attach_polyp_section};
 pub use rectangle::rectangle;
-pub use section_mesher::{mesh_section, MeshError};
+pub use section_mesher::{mesh_section, mesh_section_columns, MeshError};
+pub use stations::{stations, Refinement};
 pub use vtu::{write_tet_vtu, write_vtu, VtuField};
 
-/// The three tissue layers of the body–cover model (thesis §2.2).
+/// The material regions of a fold: the three tissue layers of the body–cover
+/// model (thesis §2.2) and a polyp (thesis ch. 4). Each element has one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Layer {
     Cover = 0,
     Ligament = 1,
     Body = 2,
+    Polyp = 3,
+}
+
+impl Layer {
+    /// Number of regions (the length of a material table).
+    pub const COUNT: usize = 4;
 }
 
 /// A triangle mesh of one fold's coronal section, coordinates in metres.

@@ -50,6 +50,27 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
     }
     let nx = (t / h).ceil() as usize;
     let xs: Vec<f64> = (0..=nx).map(|i| t * i as f64 / nx as f64).collect();
+    mesh_section_columns(profile, h, &xs)
+}
+
+/// Meshes the section with node columns at the stations `xs` (strictly
+/// increasing from 0 to the thickness) and row size `h` [m] at the medial surface.
+pub fn mesh_section_columns(
+    profile: &LayerProfile,
+    h: f64,
+    xs: &[f64],
+) -> Result<TriMesh, MeshError> {
+    let t = profile.thickness;
+    if xs.len() < 2
+        || xs[0] != 0.0
+        || (xs[xs.len() - 1] - t).abs() > 1e-12 * t
+        || xs.windows(2).any(|w| w[1] <= w[0])
+    {
+        return Err(MeshError(format!(
+            "column stations must increase strictly from 0 to the thickness {t} m"
+        )));
+    }
+    let nx = xs.len() - 1;
 
     // Row counts per layer from the thickest column, so no row is coarser than the size law.
     let depth_at = |x: f64| profile.depth - profile.medial(x);
@@ -63,7 +84,7 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
         ]
     };
     let mut rows = [1usize; 3];
-    for &x in &xs {
+    for &x in xs {
         let total = depth_at(x);
         let b = layer_bounds(x);
         for l in 0..3 {
@@ -89,7 +110,7 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
 
     // Nodes column by column; node (i, j) has index i*(ny+1) + j, j = 0 on the medial surface.
     let mut nodes = Vec::with_capacity((nx + 1) * (ny + 1));
-    for &x in &xs {
+    for &x in xs {
         let total = depth_at(x);
         let b = layer_bounds(x);
         let c = profile.medial(x);
@@ -194,6 +215,7 @@ mod tests {
                     Layer::Cover => (p.medial(x), p.ligament(x)),
                     Layer::Ligament => (p.ligament(x), p.body(x)),
                     Layer::Body => (p.body(x), p.depth),
+                    Layer::Polyp => unreachable!("no polyp here"),
                 };
                 assert!(
                     y >= lo - 1e-12 && y <= hi + 1e-12,

@@ -6,11 +6,12 @@ mod outline;
 
 pub use outline::{boundary_loop, plot_mode_outlines};
 
-use crate::assembly::{tet_matrices, tri_matrices, tri_section_matrices, DofMap, SymMatrix};
+use crate::assembly::{
+    tet_matrices, tri_matrices, tri_section_matrices, DofMap, RegionMaterials, SymMatrix,
+};
 use crate::element::tri3::ZModes;
-use crate::geometry::LayerProfile;
-use crate::material::TransverselyIsotropic;
-use crate::mesh::{extrude, mesh_section, TetMesh, TriMesh};
+use crate::geometry::{LayerProfile, Polyp};
+use crate::mesh::{fold_section, fold_tets, Layer, PolypMeshing, TetMesh, TriMesh};
 use crate::solver::{lowest_modes_ordered, nested_dissection, Modes, DENSE_LIMIT};
 use std::time::Instant;
 
@@ -44,7 +45,8 @@ pub struct ModalSpec {
     pub section_size: f64,
     /// Element length along z [m] (3D only).
     pub z_size: f64,
-    pub materials: [TransverselyIsotropic; 3],
+    /// Cover, ligament, body, polyp.
+    pub materials: RegionMaterials,
     /// Fold length L [m] (3D extrusion length, 2D thickness).
     pub length: f64,
     /// 2D only: the anterior–posterior model.
@@ -52,6 +54,9 @@ pub struct ModalSpec {
     /// Longitudinal fibre stress of the cover, ligament and body at the
     /// posture [Pa] (its geometric stiffness joins K).
     pub prestress: [f64; 3],
+    /// A polyp on the fold, the intervals across its footprint's diameters, and
+    /// whether it is there (false: the healthy fold on the polyp's mesh).
+    pub polyp: Option<(Polyp, usize, bool)>,
 }
 
 pub enum FoldMesh {
@@ -67,6 +72,8 @@ pub struct FoldModal {
     pub k: SymMatrix,
     pub m: SymMatrix,
     pub modes: Modes,
+    /// Fold length L [m].
+    pub length: f64,
     /// Wall-clock seconds of assembly and of the eigen-solution.
     pub assembly_seconds: f64,
     pub solve_seconds: f64,
@@ -85,7 +92,37 @@ pub fn fold_modes(
     count: usize,
 ) -> Result<FoldModal, String> {
     let t0 = Instant::now();
-    let section = mesh_section(profile, spec.section_size).map_err(|e| e.to_string())?;
+    let polyp = match spec.polyp {
+        Some((p, intervals, attach)) => {
+            p.check(profile, spec.length)?;
+            Some(PolypMeshing {
+                placed: p.place(profile, spec.length),
+                intervals,
+                attach,
+            })
+        }
+        None => None,
+    };
+    let (section, mut tets) = match spec.dim {
+        Dim::Two => (
+            fold_section(profile, spec.section_size, polyp.as_ref()).map_err(|e| e.to_string())?,
+            None,
+        ),
+        Dim::Three => {
+            if !(spec.z_size.is_finite() && spec.z_size > 0.0) {
+                return Err(format!("z_size = {} m must be > 0", spec.z_size));
+            }
+            let (s, t) = fold_tets(
+                profile,
+                spec.section_size,
+                spec.length,
+                z_layers(spec.length, spec.z_size),
+                polyp.as_ref(),
+            )
+            .map_err(|e| e.to_string())?;
+            (s, Some(t))
+        }
+    };
     let (mesh, dofs, fm) = match spec.dim {
         Dim::Two if matches!(spec.ap, ApModel::Fourier | ApModel::Clamped) => {
             let dofs = DofMap::new(section.nodes.len(), 3, &section.fixed_nodes);
@@ -110,10 +147,7 @@ pub fn fold_modes(
             (FoldMesh::Two(section.clone()), dofs, km)
         }
         Dim::Three => {
-            if !(spec.z_size.is_finite() && spec.z_size > 0.0) {
-                return Err(format!("z_size = {} m must be > 0", spec.z_size));
-            }
-            let tets = extrude(&section, spec.length, z_layers(spec.length, spec.z_size));
+            let tets = tets.take().expect("meshed above");
             let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
             let km = tet_matrices(&tets, &dofs, &spec.materials);
             (FoldMesh::Three(tets), dofs, km)
@@ -138,12 +172,27 @@ pub fn fold_modes(
         k,
         m,
         modes,
+        length: spec.length,
         assembly_seconds,
         solve_seconds,
     })
 }
 
 impl FoldModal {
+    /// Volume of the elements of `region` [m³] (2D: area × the fold length).
+    pub fn region_volume(&self, region: Layer) -> f64 {
+        match &self.mesh {
+            FoldMesh::Two(m) => (0..m.triangles.len())
+                .filter(|&t| m.layers[t] == region)
+                .map(|t| 0.5 * m.twice_area(t) * self.length)
+                .sum(),
+            FoldMesh::Three(m) => (0..m.tets.len())
+                .filter(|&t| m.layers[t] == region)
+                .map(|t| m.volume(t))
+                .sum(),
+        }
+    }
+
     /// Mode `i` as a displacement per node (3 components; z = 0 in 2D), fixed DOFs 0.
     pub fn nodal_shape(&self, i: usize) -> Vec<f64> {
         let full = self.dofs.expand(&self.modes.vectors[i]);
@@ -158,7 +207,7 @@ impl FoldModal {
         let shape = self.nodal_shape(i);
         let level = match &self.mesh {
             FoldMesh::Two(_) => 0,
-            FoldMesh::Three(t) => t.levels / 2,
+            FoldMesh::Three(t) => t.level_nearest(0.5 * t.zs[t.levels - 1]),
         };
         (0..self.section.nodes.len())
             .map(|n| {

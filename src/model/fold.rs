@@ -10,11 +10,11 @@
 
 use super::reduction::{BasisKind, ReducedBasis};
 use super::tension::{FibreSection, LayerTension};
-use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices};
+use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices, RegionMaterials};
 use crate::element::tri3::ZModes;
-use crate::geometry::LayerProfile;
-use crate::material::{FibreStress, TransverselyIsotropic};
-use crate::mesh::{mesh_section, TriMesh};
+use crate::geometry::{LayerProfile, Polyp};
+use crate::material::FibreStress;
+use crate::mesh::{fold_section, PolypMeshing, TriMesh, DEFAULT_POLYP_INTERVALS};
 use crate::modal::ApModel;
 use crate::solver::{dense, ModalNewmark, Newmark, NewmarkError, NewmarkState, Rayleigh};
 use nalgebra::DMatrix;
@@ -30,8 +30,12 @@ pub struct FoldSpec<'a> {
     pub profile: &'a LayerProfile,
     /// Element size at the medial surface [m].
     pub mesh_size: f64,
-    /// Cover, ligament, body.
-    pub materials: [TransverselyIsotropic; 3],
+    /// Cover, ligament, body, polyp.
+    pub materials: RegionMaterials,
+    /// A polyp whose footprint the section's columns are refined for, and
+    /// whether it is on this fold (true) or on the other one (false: the
+    /// columns match the other fold's, node for node, and no polyp is added).
+    pub polyp: Option<(Polyp, bool)>,
     /// Fibre stress laws of the layers.
     pub fibre: [FibreStress; 3],
     /// Posture strain ε₀ [-].
@@ -112,8 +116,20 @@ impl Fold {
         for m in &spec.materials {
             m.check()?;
         }
-        let mesh = mesh_section(spec.profile, spec.mesh_size).map_err(|e| e.to_string())?;
         let l = spec.length;
+        let polyp = match spec.polyp {
+            Some((p, attach)) => {
+                p.check(spec.profile, l)?;
+                Some(PolypMeshing {
+                    placed: p.place(spec.profile, l),
+                    intervals: DEFAULT_POLYP_INTERVALS,
+                    attach,
+                })
+            }
+            None => None,
+        };
+        let mesh = fold_section(spec.profile, spec.mesh_size, polyp.as_ref())
+            .map_err(|e| e.to_string())?;
         let per_node = match spec.ap {
             ApModel::Clamped => 3,
             ApModel::String => 2,
@@ -154,8 +170,11 @@ impl Fold {
             length: l,
         };
         let mut layer_area = [0.0; 3];
+        // The fibre layers' areas (a polyp carries no fibre stress).
         for (t, &layer) in mesh.layers.iter().enumerate() {
-            layer_area[layer as usize] += 0.5 * mesh.twice_area(t);
+            if let Some(a) = layer_area.get_mut(layer as usize) {
+                *a += 0.5 * mesh.twice_area(t);
+            }
         }
         let tension = (spec.dynamic_tension && spec.reduced_modes.is_none())
             .then(|| LayerTension::full(&matrices.fibre, layer_area, &section));

@@ -192,11 +192,23 @@ impl VocalFoldPair {
             beta: p.rayleigh_beta,
         };
         let length = p.posture_length();
+        // Both sections are meshed with the columns of the polyp's footprint,
+        // so that their medial nodes face each other.
+        if let (Some(a), Some(b)) = (p.polyp_of(LEFT), p.polyp_of(RIGHT)) {
+            if (a.b, a.x_offset) != (b.b, b.x_offset) {
+                return Err(ModelError::Parameter(
+                    "polyps on both folds must share B and x_offset (the 2D sections share their columns)"
+                        .into(),
+                ));
+            }
+        }
+        let meshing_polyp = p.polyp_of(LEFT).or(p.polyp_of(RIGHT));
         let build = |side: usize| {
             Fold::build(&FoldSpec {
                 profile: &profile,
                 mesh_size: p.mesh_size,
-                materials: [0, 1, 2].map(|l| p.material(side, l)),
+                materials: p.region_materials(side),
+                polyp: meshing_polyp.map(|mp| (p.polyp_of(side).unwrap_or(mp), p.polyp_on[side])),
                 fibre: [0, 1, 2].map(|l| p.fibre_stress(side, l)),
                 elongation: p.elongation,
                 length,
@@ -213,14 +225,28 @@ impl VocalFoldPair {
         };
         // A symmetric pair has one set of matrices: build once, step both folds
         // with one two-column solve.
-        let shared = p.stiffness_factor[LEFT] == p.stiffness_factor[RIGHT];
+        let shared = p.stiffness_factor[LEFT] == p.stiffness_factor[RIGHT]
+            && p.polyp_of(LEFT) == p.polyp_of(RIGHT);
         let left = build(LEFT)?;
         let right = if shared { left.clone() } else { build(RIGHT)? };
         let folds = [left, right];
+        // Node k of one fold faces node k of the other (same columns); the rest
+        // gap between them is the sum of their half-gaps.
         let rest = folds[LEFT].medial_rest();
+        let other = folds[RIGHT].medial_rest();
+        if other.len() != rest.len() || rest.iter().zip(other).any(|(a, b)| a[0] != b[0]) {
+            return Err(ModelError::Parameter(
+                "the two folds' medial surfaces do not face node for node (polyps on both folds \
+                 must share B and x_offset)"
+                    .into(),
+            ));
+        }
+        let pair_gap: Vec<f64> = rest.iter().zip(other).map(|(a, b)| a[1] + b[1]).collect();
+        // The posture (rest_gap at the closest approach) is the healthy folds'
+        // adduction: a polyp does not push the folds apart, it stands in the gap.
         let min_gap = rest
             .iter()
-            .map(|q| 2.0 * q[1])
+            .map(|q| 2.0 * profile.medial(q[0]))
             .fold(f64::INFINITY, f64::min);
         let y_shift = 0.5 * (p.rest_gap - min_gap);
         let n = rest.len();
@@ -243,7 +269,7 @@ impl VocalFoldPair {
         let n_slices = slices.len();
         let contact = ContactLaw {
             stiffness: p.contact_stiffness,
-            rest_gap: rest.iter().map(|q| 2.0 * (q[1] + y_shift)).collect(),
+            rest_gap: pair_gap.iter().map(|g| g + 2.0 * y_shift).collect(),
             tributary,
             widths: slices.width.clone(),
             shapes: slices.shape.clone(),

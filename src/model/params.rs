@@ -3,6 +3,8 @@
 //! written), ranges from its `min`/`max` (the one source of each range), and
 //! the checks of combinations that single ranges cannot express.
 
+use crate::assembly::RegionMaterials;
+use crate::geometry::Polyp;
 use crate::material::{ActiveStress, FibreLaw, FibreStress, TransverselyIsotropic};
 use crate::modal::ApModel;
 use crate::model_description::{find, vr, Causality, VarType, VARIABLES};
@@ -68,6 +70,9 @@ pub struct Parameters {
     pub c_air: f64,
     /// Profile JSON path; empty for the default.
     pub profile_file: String,
+    /// A polyp on each fold (left, right) and its shape and material.
+    pub polyp_on: [bool; 2],
+    pub polyp: [Polyp; 2],
 }
 
 /// Error from setting or validating a parameter.
@@ -176,6 +181,17 @@ impl Default for Parameters {
             a_supra: 0.0,
             c_air: 0.0,
             profile_file: String::new(),
+            polyp_on: [false; 2],
+            polyp: [Polyp {
+                a: 0.0,
+                b: 0.0,
+                c: 0.0,
+                shift: 0.0,
+                x_offset: 0.0,
+                alpha: 0.0,
+                nu: 0.0,
+                rho: 0.0,
+            }; 2],
         };
         for v in VARIABLES
             .iter()
@@ -194,9 +210,37 @@ impl Default for Parameters {
     }
 }
 
+/// Value references of each fold's polyp, in the order (A, B, C, c, x_offset,
+/// α_P, ρ, ν); rows left, right.
+const POLYP_VRS: [[u32; 8]; 2] = [
+    [
+        vr::LEFT_POLYP_A,
+        vr::LEFT_POLYP_B,
+        vr::LEFT_POLYP_C,
+        vr::LEFT_POLYP_C_LOWER,
+        vr::LEFT_POLYP_X_OFFSET,
+        vr::LEFT_POLYP_ALPHA,
+        vr::LEFT_POLYP_RHO,
+        vr::LEFT_POLYP_NU,
+    ],
+    [
+        vr::RIGHT_POLYP_A,
+        vr::RIGHT_POLYP_B,
+        vr::RIGHT_POLYP_C,
+        vr::RIGHT_POLYP_C_LOWER,
+        vr::RIGHT_POLYP_X_OFFSET,
+        vr::RIGHT_POLYP_ALPHA,
+        vr::RIGHT_POLYP_RHO,
+        vr::RIGHT_POLYP_NU,
+    ],
+];
+
 /// (layer, field) of value reference `r` in a per-layer table.
-fn table_position<const K: usize>(table: &[[u32; K]; 3], r: u32) -> Option<(usize, usize)> {
-    (0..3)
+fn table_position<const K: usize, const R: usize>(
+    table: &[[u32; K]; R],
+    r: u32,
+) -> Option<(usize, usize)> {
+    (0..R)
         .flat_map(|i| (0..K).map(move |k| (i, k)))
         .find(|&(i, k)| table[i][k] == r)
 }
@@ -234,6 +278,19 @@ impl Parameters {
                         _ => &mut m.rho,
                     });
                 }
+                if let Some((side, k)) = table_position(&POLYP_VRS, r) {
+                    let p = &mut self.polyp[side];
+                    return Some(match k {
+                        0 => &mut p.a,
+                        1 => &mut p.b,
+                        2 => &mut p.c,
+                        3 => &mut p.shift,
+                        4 => &mut p.x_offset,
+                        5 => &mut p.alpha,
+                        6 => &mut p.rho,
+                        _ => &mut p.nu,
+                    });
+                }
                 let (i, k) = table_position(&FIBRE_VRS, r)?;
                 let f = &mut self.fibre[i];
                 match k {
@@ -268,6 +325,8 @@ impl Parameters {
             vr::VISCOUS_LOSS => self.viscous_loss = value,
             vr::DYNAMIC_TENSION => self.dynamic_tension = value,
             vr::WAVE_PORTS => self.wave_ports = value,
+            vr::LEFT_POLYP => self.polyp_on[LEFT] = value,
+            vr::RIGHT_POLYP => self.polyp_on[RIGHT] = value,
             _ => {
                 return Err(ParamError(format!(
                     "value reference {r} is not a boolean parameter"
@@ -282,6 +341,8 @@ impl Parameters {
             vr::VISCOUS_LOSS => Some(self.viscous_loss),
             vr::DYNAMIC_TENSION => Some(self.dynamic_tension),
             vr::WAVE_PORTS => Some(self.wave_ports),
+            vr::LEFT_POLYP => Some(self.polyp_on[LEFT]),
+            vr::RIGHT_POLYP => Some(self.polyp_on[RIGHT]),
             _ => None,
         }
     }
@@ -362,6 +423,19 @@ impl Parameters {
             g_z: m.g_z * f,
             ..m
         }
+    }
+
+    /// The polyp of fold `side`, if it has one.
+    pub fn polyp_of(&self, side: usize) -> Option<Polyp> {
+        self.polyp_on[side].then_some(self.polyp[side])
+    }
+
+    /// The material of every region of fold `side` (cover, ligament, body,
+    /// polyp: E = α_P E_L of the fold's ligament, so the stiffness factor
+    /// scales it too).
+    pub fn region_materials(&self, side: usize) -> RegionMaterials {
+        let [c, l, b] = [0, 1, 2].map(|i| self.material(side, i));
+        [c, l, b, self.polyp[side].material(l.e_z)]
     }
 
     /// The fibre stress law of `layer` of fold `side` (the body with its activation).

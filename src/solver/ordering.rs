@@ -106,7 +106,7 @@ mod tests {
         let mesh = extrude(&section, 0.014, 20);
         let dofs = DofMap::new(mesh.nodes.len(), 3, &mesh.fixed_nodes);
         let p = Parameters::default();
-        let k = tet_matrices(&mesh, &dofs, &[0, 1, 2].map(|l| p.material(LEFT, l))).k;
+        let k = tet_matrices(&mesh, &dofs, &p.region_materials(LEFT)).k;
         let order = nested_dissection(&mesh.nodes, &dofs, &k);
         let mut seen = vec![false; k.n()];
         order.iter().for_each(|&i| seen[i] = true);

@@ -1,0 +1,127 @@
+//! The fold's meshes with or without a polyp: the section (2D) and the
+//! extruded fold (3D). Without a polyp they are the plain structured meshes;
+//! with one, the columns (x) and node levels (z) are refined to a uniform
+//! spacing over the polyp's footprint and graded back to the base size
+//! (`stations`), and the polyp is stacked onto the medial surface
+//! (`polyp_mesh`).
+
+use super::{
+    attach_polyp_3d, attach_polyp_section, extrude, extrude_levels, mesh_section,
+    mesh_section_columns, stations, MeshError, Refinement, TetMesh, TriMesh,
+};
+use crate::geometry::{LayerProfile, PlacedPolyp};
+
+/// Intervals across the footprint's diameter (2B in x, 2A in z, or the part of
+/// it on the fold). With 16, the piecewise-linear polyp keeps its volume to
+/// within 1 % (`tests/polyp_mesh.rs`, against the exact integral; 12 leaves up
+/// to 1.4 %): the √ at the rim limits the rate to about n^-1.5.
+pub const DEFAULT_POLYP_INTERVALS: usize = 16;
+
+/// A polyp to mesh, and how finely.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolypMeshing {
+    pub placed: PlacedPolyp,
+    /// Intervals across each diameter of the footprint.
+    pub intervals: usize,
+    /// False: the refined mesh only, without the polyp (the healthy fold on
+    /// the same mesh, the reference of a polyp's frequency shifts).
+    pub attach: bool,
+}
+
+impl PolypMeshing {
+    /// Refinement over [centre − r, centre + r], `intervals` across the part on
+    /// the fold (`lo`..`hi`).
+    fn refinement(&self, centre: f64, r: f64, lo: f64, hi: f64, cosine: bool) -> Refinement {
+        let on_fold = (centre + r).min(hi) - (centre - r).max(lo);
+        let n = self.intervals.max(2) as f64;
+        Refinement {
+            from: centre - r,
+            to: centre + r,
+            // Uniform: n intervals over the part on the fold; cosine: n over the diameter.
+            spacing: if cosine { 2.0 * r / n } else { on_fold / n },
+            cosine,
+        }
+    }
+
+    fn x_refinement(&self, cosine: bool) -> Refinement {
+        let p = &self.placed;
+        self.refinement(p.x0, p.polyp.b, 0.0, p.thickness, cosine)
+    }
+
+    fn z_refinement(&self) -> Refinement {
+        let p = &self.placed;
+        self.refinement(p.z0, p.polyp.a, 0.0, p.length, false)
+    }
+
+    /// Layers through the polyp's height: about as thick as the footprint's
+    /// spacing, 2 to 8.
+    fn layers(&self, spacing: f64) -> usize {
+        (self.placed.polyp.c / spacing).round().clamp(2.0, 8.0) as usize
+    }
+}
+
+/// The section mesh of size `h` [m] at the medial surface, with the polyp's
+/// section through its centre if given.
+pub fn fold_section(
+    profile: &LayerProfile,
+    h: f64,
+    polyp: Option<&PolypMeshing>,
+) -> Result<TriMesh, MeshError> {
+    let Some(pm) = polyp else {
+        return mesh_section(profile, h);
+    };
+    mesh_section(profile, h)?; // the size checks
+                               // A section's polyp is a semi-ellipse: cosine stations resolve its ends.
+    let r = pm.x_refinement(true);
+    let xs = stations(0.0, profile.thickness, h, Some(r));
+    let mut mesh = mesh_section_columns(profile, h, &xs)?;
+    if !pm.attach {
+        return Ok(mesh);
+    }
+    let placed = pm.placed;
+    attach_polyp_section(
+        &mut mesh,
+        |x| placed.section_height(x),
+        pm.layers(r.spacing.min(h)),
+    );
+    Ok(mesh)
+}
+
+/// The 3D fold: the section (size `h`) extruded over `length` with element
+/// length `z_size` (an even number of equal layers, so that z = L/2 is a node
+/// level), or with a polyp, levels refined over its footprint (L/2 kept a level).
+/// Returns the extruded section (without the polyp) and the fold.
+pub fn fold_tets(
+    profile: &LayerProfile,
+    h: f64,
+    length: f64,
+    z_layers: usize,
+    polyp: Option<&PolypMeshing>,
+) -> Result<(TriMesh, TetMesh), MeshError> {
+    let Some(pm) = polyp else {
+        let section = mesh_section(profile, h)?;
+        let tets = extrude(&section, length, z_layers);
+        return Ok((section, tets));
+    };
+    mesh_section(profile, h)?;
+    // In 3D the rim crosses the tensor grid obliquely: uniform stations.
+    let rx = pm.x_refinement(false);
+    let xs = stations(0.0, profile.thickness, h, Some(rx));
+    let section = mesh_section_columns(profile, h, &xs)?;
+    let rz = pm.z_refinement();
+    let z_size = length / z_layers as f64;
+    let mut zs = stations(0.0, 0.5 * length, z_size, Some(rz));
+    zs.pop();
+    zs.extend(stations(0.5 * length, length, z_size, Some(rz)));
+    let mut mesh = extrude_levels(&section, &zs);
+    if !pm.attach {
+        return Ok((section, mesh));
+    }
+    let placed = pm.placed;
+    attach_polyp_3d(
+        &mut mesh,
+        |x, z| placed.height(x, z),
+        pm.layers(rx.spacing.min(rz.spacing).min(h)),
+    );
+    Ok((section, mesh))
+}

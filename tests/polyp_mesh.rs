@@ -1,0 +1,161 @@
+//! The polyp's mesh: conforming to the fold and confined to its own region, its
+//! volume (mass) against the exact integral of the half ellipsoid, converging
+//! with the footprint's resolution; and the 2D section through its centre.
+
+use std::collections::HashMap;
+use vocalfold::geometry::{LayerProfile, Polyp};
+use vocalfold::mesh::{
+    fold_section, fold_tets, Layer, PolypMeshing, TetMesh, DEFAULT_POLYP_INTERVALS,
+};
+
+const L: f64 = 0.014;
+const H: f64 = 4.5e-4; // the modal study's default section size
+const Z_LAYERS: usize = 14; // and z-size 1 mm
+
+fn polyp(a: f64, b: f64, c: f64, shift: f64) -> Polyp {
+    Polyp::new(a, b, c, shift)
+}
+
+fn meshing(p: Polyp, intervals: usize) -> PolypMeshing {
+    PolypMeshing {
+        placed: p.place(&LayerProfile::default_profile(), L),
+        intervals,
+        attach: true,
+    }
+}
+
+fn polyp_volume(m: &TetMesh) -> f64 {
+    (0..m.tets.len())
+        .filter(|&t| m.layers[t] == Layer::Polyp)
+        .map(|t| m.volume(t))
+        .sum()
+}
+
+/// Polyps that fit on the default fold's medial surface (its closest approach
+/// is at x = 1.2 mm, so B ≤ 1.2 mm), over the thesis's states of A, C and c.
+const FITTING: [(f64, f64, f64, f64); 5] = [
+    (0.5e-3, 0.5e-3, 0.5e-3, 0.0),
+    (1.5e-3, 1.2e-3, 1.5e-3, 1.17e-3),
+    (0.5e-3, 1.0e-3, 2.5e-3, 2.3e-3),
+    (2.5e-3, 0.5e-3, 0.5e-3, 3.5e-3),
+    (3.5e-3, 1.2e-3, 3.5e-3, 3.5e-3),
+];
+
+#[test]
+fn polyp_mass_is_within_one_percent_of_two_thirds_pi_abc_rho_and_converges() {
+    let profile = LayerProfile::default_profile();
+    for (a, b, c, shift) in FITTING {
+        let p = polyp(a, b, c, shift);
+        let nominal = p.nominal_volume() * p.rho;
+        let err = |n: usize| {
+            let pm = meshing(p, n);
+            assert!(
+                (pm.placed.volume() / p.nominal_volume() - 1.0).abs() < 1e-9,
+                "uncut"
+            );
+            let (_, m) = fold_tets(&profile, H, L, Z_LAYERS, Some(&pm)).unwrap();
+            (polyp_volume(&m) * p.rho - nominal).abs() / nominal
+        };
+        let (coarse, default, fine) = (err(6), err(DEFAULT_POLYP_INTERVALS), err(32));
+        assert!(default < 0.01, "{p:?}: mass off by {default}");
+        assert!(
+            fine < default && default < coarse,
+            "{p:?}: {coarse} → {default} → {fine}"
+        );
+    }
+}
+
+#[test]
+fn a_polyp_cut_by_the_fold_keeps_the_volume_of_what_is_left() {
+    // B = 3.5 mm runs past both edges of the 4.5 mm medial surface.
+    let profile = LayerProfile::default_profile();
+    let p = polyp(2.5e-3, 3.5e-3, 1.5e-3, 0.0);
+    let pm = meshing(p, DEFAULT_POLYP_INTERVALS);
+    let exact = pm.placed.volume();
+    assert!(exact < 0.9 * p.nominal_volume());
+    let (_, m) = fold_tets(&profile, H, L, Z_LAYERS, Some(&pm)).unwrap();
+    let rel = polyp_volume(&m) / exact - 1.0;
+    assert!(rel.abs() < 0.01, "{rel}");
+}
+
+#[test]
+fn the_polyp_mesh_conforms_and_stays_in_its_region() {
+    let profile = LayerProfile::default_profile();
+    let pm = meshing(
+        polyp(1.5e-3, 1.0e-3, 1.0e-3, 2.3e-3),
+        DEFAULT_POLYP_INTERVALS,
+    );
+    let (_, m) = fold_tets(&profile, H, L, Z_LAYERS, Some(&pm)).unwrap();
+    assert!((0..m.tets.len()).all(|t| m.volume(t) > 0.0));
+    // Conforming: no face is shared by more than two tetrahedra, and the faces
+    // of the polyp's base are shared by exactly two (one fold, one polyp): no
+    // hanging nodes, no gap.
+    let mut faces: HashMap<[usize; 3], Vec<Layer>> = HashMap::new();
+    for (t, tet) in m.tets.iter().enumerate() {
+        for skip in 0..4 {
+            let mut f: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| tet[i]).collect();
+            f.sort_unstable();
+            faces
+                .entry([f[0], f[1], f[2]])
+                .or_default()
+                .push(m.layers[t]);
+        }
+    }
+    assert!(faces.values().all(|v| v.len() <= 2));
+    let interface = faces
+        .values()
+        .filter(|v| v.len() == 2 && v.contains(&Layer::Polyp) && v.contains(&Layer::Cover))
+        .count();
+    assert!(interface > 100, "{interface} interface faces");
+    // A boundary face of the fold with all nodes under the polyp (h > 0) would
+    // be a gap between fold and polyp.
+    let placed = pm.placed;
+    let fold_nodes = m.levels * m.per_level;
+    for (f, v) in &faces {
+        if v.len() == 1 && v[0] != Layer::Polyp && f.iter().all(|&n| n < fold_nodes) {
+            let under = f.iter().all(|&n| {
+                let p = m.nodes[n];
+                placed.height(p[0], p[2]) > 0.0 && (p[1] - profile.medial(p[0])).abs() < 1e-12
+            });
+            assert!(!under, "the fold's face {f:?} under the polyp is exposed");
+        }
+    }
+    // Region: every polyp node lies between the medial surface and the polyp's
+    // outer surface; every fold element inside the fold.
+    for (t, tet) in m.tets.iter().enumerate() {
+        for &n in tet {
+            let [x, y, z] = m.nodes[n];
+            let surface = profile.medial(x);
+            if m.layers[t] == Layer::Polyp {
+                assert!(y <= surface + 1e-12 && y >= surface - placed.height(x, z) - 1e-12);
+            } else {
+                assert!(y >= surface - 1e-12);
+            }
+        }
+    }
+    // The wetted surface moved onto the polyp: at the centre it stands C out.
+    let k = m.level_nearest(placed.z0);
+    let outermost = m.medial[k]
+        .iter()
+        .map(|&n| profile.medial(m.nodes[n][0]) - m.nodes[n][1])
+        .fold(0.0, f64::max);
+    assert!((outermost - 1.0e-3).abs() < 0.05e-3, "{outermost}");
+}
+
+#[test]
+fn the_section_polyp_has_the_half_ellipse_area_and_a_graph_surface() {
+    let profile = LayerProfile::default_profile();
+    let p = polyp(1.5e-3, 1.0e-3, 0.8e-3, 0.0);
+    let pm = meshing(p, DEFAULT_POLYP_INTERVALS);
+    let s = fold_section(&profile, H, Some(&pm)).unwrap();
+    let area: f64 = (0..s.triangles.len())
+        .filter(|&t| s.layers[t] == Layer::Polyp)
+        .map(|t| 0.5 * s.twice_area(t))
+        .sum();
+    let exact = 0.5 * std::f64::consts::PI * p.b * p.c;
+    assert!((area / exact - 1.0).abs() < 0.01, "{}", area / exact - 1.0);
+    assert!((0..s.triangles.len()).all(|t| s.twice_area(t) > 0.0));
+    // The flow model needs the wetted surface as y(x): x strictly increasing.
+    let xs: Vec<f64> = s.medial_nodes.iter().map(|&n| s.nodes[n][0]).collect();
+    assert!(xs.windows(2).all(|w| w[1] > w[0]));
+}

@@ -1,0 +1,288 @@
+"""The thesis's polyp studies, one command each, their cases run in parallel on
+Dask:
+
+    .venv/bin/python tests/python/study.py NAME [--scheduler tcp://host:8786]
+        [--workers 2] [--serial] [--out results/study-NAME] [--mesh-size M]
+        [--z-size Z] [--polyp-intervals N]
+
+NAME is one of l16, mass-stiffness, mass-position, aspect, factorial (3D modal)
+and pitch-intensity (2D co-simulations of the pair). The unit of work is one
+`vocalfold modal` run of the 3D fold or one `vocalfold simulate` run of the
+pair (the CLI, built by `cargo build --release`); each finished case is stored as
+`cases/<id>.json` the moment it arrives, so an interrupted study resumes where
+it stopped and a worker that dies loses only the case it was running (Dask
+reschedules it). Without --scheduler a LocalCluster of --workers processes
+(one thread each) is started. Results: table.csv (every case, inputs and
+outputs, with the shift against its healthy reference), metadata.json
+(versions, mesh, timing) and the study's plots (study_analysis.py)."""
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import study_designs as designs
+import analysis
+from analysis import source_metrics
+
+ROOT = Path(__file__).resolve().parents[2]
+EXE = ROOT / 'target' / 'release' / 'vocalfold'
+# The modal study's default 3D mesh (vocalfold modal's defaults).
+MESH_SIZE, Z_SIZE, POLYP_INTERVALS = 4.5e-4, 1.0e-3, 16
+N_MODES = 4
+
+
+def modal_command(case, mesh):
+    cmd = [str(mesh['exe']), 'modal', '--dim', '3', '--modes', str(N_MODES), '--json-only',
+           '--mesh-size', repr(mesh['mesh_size']), '--z-size', repr(mesh['z_size']),
+           '--polyp-intervals', str(mesh['polyp_intervals']), '--set', 'left.polyp=true']
+    for k, name in [('A', 'A'), ('B', 'B'), ('C', 'C'), ('c', 'c'), ('alpha', 'alpha')]:
+        if k in case:
+            cmd += ['--set', f'left.polyp.{name}={case[k]!r}']
+    if case.get('healthy'):
+        cmd.append('--healthy-reference')
+    return cmd
+
+
+def run_case(case, mesh):
+    """One case through the CLI: a modal case or, kind 'simulate', a time run."""
+    if case.get('kind') == 'simulate':
+        return run_simulation(case, mesh)
+    return run_modal(case, mesh)
+
+
+SIM_STOP, SIM_WINDOW = 0.3, 0.15  # s: run length, and the measured tail
+
+
+def run_simulation(case, mesh):
+    """A 2D full-order co-simulation of the pair (`vocalfold simulate`, the FMU's
+    code) at p_sub, measured over the last SIM_WINDOW s (analysis.source_metrics);
+    a run the model refuses to continue (blow-up) is a row with status 'stopped'."""
+    import numpy as np
+    cmd = [str(mesh['exe']), 'simulate', '--quiet', '--stop-time', repr(SIM_STOP),
+           '--p-sub', repr(case['p_sub'])]
+    for name, value in case.get('set', {}).items():
+        cmd += ['--set', f'{name}={value}']
+    with tempfile.TemporaryDirectory(prefix='vf-study-') as out:
+        csv_path = Path(out, 'run.csv')
+        t0 = time.perf_counter()
+        r = subprocess.run(cmd + ['--out', str(csv_path)], capture_output=True, text=True)
+        seconds = time.perf_counter() - t0
+        row = {k: v for k, v in case.items() if k != 'set'}
+        row.update(case.get('set', {}))
+        row['seconds'] = seconds
+        row['worker_pid'] = os.getpid()
+        if r.returncode != 0 or not csv_path.exists():
+            row['status'] = 'stopped'
+            row['message'] = (r.stderr.strip().splitlines() or [''])[-1]
+            return row
+        d = np.genfromtxt(csv_path, delimiter=',', names=True, deletechars='')
+    if d['time'][-1] < SIM_STOP - 1e-6:
+        row['status'] = 'stopped'
+        return row
+    m = source_metrics(d, SIM_STOP - SIM_WINDOW)
+    row.update(status='ok', **m)
+    return row
+
+
+def run_modal(case, mesh):
+    """One modal case; returns its row (inputs, ω₁..ω₄, mass, DOFs, time).
+    Runs on a Dask worker: it takes plain data and returns plain data."""
+    with tempfile.TemporaryDirectory(prefix='vf-study-') as out:
+        t0 = time.perf_counter()
+        r = subprocess.run(modal_command(case, mesh) + ['--out-dir', out],
+                           capture_output=True, text=True)
+        seconds = time.perf_counter() - t0
+        if r.returncode != 0:
+            raise RuntimeError(f"case {case['id']}: vocalfold modal failed: {r.stderr.strip()}")
+        d = json.loads(Path(out, 'modes.json').read_text())
+    row = {k: v for k, v in case.items()}
+    for i, f in enumerate(d['frequencies_hz'][:N_MODES]):
+        row[f'f{i + 1}_hz'] = f
+    p = d['polyp']
+    row['mass_kg'] = None if case.get('healthy') else p['mass_mesh_kg']
+    row['mass_exact_kg'] = None if case.get('healthy') else p['mass_exact_kg']
+    row['dofs'] = d['dofs']
+    row['seconds'] = seconds
+    row['worker_pid'] = os.getpid()
+    return row
+
+
+def store(row, cases_dir):
+    path = cases_dir / f"{row['id']}.json"
+    tmp = path.with_suffix('.tmp')
+    tmp.write_text(json.dumps(row, sort_keys=True))
+    tmp.replace(path)  # atomic: a case file is whole or absent
+
+
+def pending(cases, cases_dir):
+    return [c for c in cases if not (cases_dir / f"{c['id']}.json").exists()]
+
+
+def run_serial(cases, mesh, cases_dir, progress):
+    for c in cases:
+        store(run_case(c, mesh), cases_dir)
+        progress.update(1)
+
+
+def run_dask(cases, mesh, cases_dir, progress, scheduler=None, workers=2):
+    import cloudpickle
+    from dask.distributed import Client, LocalCluster, as_completed
+    # Ship run_case by value, so that a worker needs no copy of this module
+    # (only the vocalfold executable at the same path).
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    cloudpickle.register_pickle_by_value(analysis)
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=':0')
+        client = Client(cluster)
+    try:
+        # retries: a case whose worker died is rerun elsewhere (Dask also
+        # reschedules it by itself); a case that fails in the model fails the study.
+        futures = [client.submit(run_case, c, mesh, key=f"case-{c['id']}", pure=False,
+                                 retries=2) for c in cases]
+        for fut in as_completed(futures):
+            store(fut.result(), cases_dir)
+            progress.update(1)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def table(cases, cases_dir):
+    """Rows of every case, with the shifts against each case's healthy reference."""
+    rows = {c['id']: json.loads((cases_dir / f"{c['id']}.json").read_text()) for c in cases}
+    out = []
+    for c in cases:
+        row = dict(rows[c['id']])
+        if c.get('kind') == 'simulate':
+            row.pop('seconds', None)
+            row.pop('worker_pid', None)
+        elif not c.get('healthy'):
+            ref = rows[designs.healthy_reference(c)['id']]
+            for i in range(1, N_MODES + 1):
+                row[f'f{i}_healthy_hz'] = ref[f'f{i}_hz']
+                row[f'df{i}_hz'] = row[f'f{i}_hz'] - ref[f'f{i}_hz']
+        out.append(row)
+    return out
+
+
+COLUMNS = ['id', 'healthy', 'A', 'B', 'C', 'c', 'alpha', 'pair', 'ratio', 'mass_kg',
+           'mass_exact_kg'] + [f'f{i}_hz' for i in range(1, 5)] + \
+          [f'f{i}_healthy_hz' for i in range(1, 5)] + [f'df{i}_hz' for i in range(1, 5)] + \
+          ['dofs']
+
+
+def write_csv(rows, path):
+    """The table; per-run timing and worker stay in the case files and metadata,
+    so that two runs of a study give identical tables."""
+    import csv
+    columns = COLUMNS
+    if rows and rows[0].get('kind') == 'simulate':
+        columns = [k for k in rows[0] if k not in ('seconds', 'worker_pid')]
+        columns += sorted({k for r in rows for k in r} - set(columns) - {'seconds', 'worker_pid'})
+    with open(path, 'w', newline='') as f:
+        w = csv.DictWriter(f, fieldnames=columns, extrasaction='ignore')
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ('' if r.get(k) is None else
+                            (repr(r[k]) if isinstance(r.get(k), float) else r.get(k, '')))
+                        for k in columns})
+
+
+def versions():
+    import importlib.metadata as md
+    v = {'python': platform.python_version(), 'machine': platform.processor() or platform.machine(),
+         'cpus': os.cpu_count()}
+    for pkg in ['dask', 'distributed', 'numpy', 'matplotlib']:
+        try:
+            v[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            v[pkg] = None
+    try:
+        v['vocalfold_commit'] = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=ROOT,
+                                               capture_output=True, text=True).stdout.strip()
+    except OSError:
+        v['vocalfold_commit'] = None
+    return v
+
+
+def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size=MESH_SIZE,
+              z_size=Z_SIZE, polyp_intervals=POLYP_INTERVALS, exe=EXE, analyse=True,
+              quiet=False, cases=None):
+    """Runs study `name` (or the given polyp `cases`, with their healthy
+    references); returns the table's rows and the metadata."""
+    from tqdm import tqdm
+    if name not in designs.DESIGNS:
+        raise SystemExit(f"unknown study {name!r}; one of {', '.join(designs.DESIGNS)}")
+    if not Path(exe).exists():
+        raise SystemExit(f"{exe} not found: run `cargo build --release` first")
+    out = Path(out or ROOT / 'results' / f'study-{name}')
+    cases_dir = out / 'cases'
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    mesh = {'exe': str(exe), 'mesh_size': mesh_size, 'z_size': z_size,
+            'polyp_intervals': polyp_intervals}
+    meta_path = out / 'metadata.json'
+    if meta_path.exists():
+        old = json.loads(meta_path.read_text()).get('mesh')
+        if old and {k: old[k] for k in ('mesh_size', 'z_size', 'polyp_intervals')} != \
+                {k: mesh[k] for k in ('mesh_size', 'z_size', 'polyp_intervals')}:
+            raise SystemExit(f"{out} holds cases of another mesh ({old}); use another --out")
+    cases = cases if cases is not None else designs.DESIGNS[name]()
+    if not any(c.get('kind') == 'simulate' for c in cases):
+        cases = designs.with_references(cases)
+    todo = pending(cases, cases_dir)
+    t0 = time.perf_counter()
+    with tqdm(total=len(cases), initial=len(cases) - len(todo), desc=name, unit='case',
+              disable=quiet) as progress:
+        if serial:
+            run_serial(todo, mesh, cases_dir, progress)
+        else:
+            run_dask(todo, mesh, cases_dir, progress, scheduler, workers)
+    wall = time.perf_counter() - t0
+    rows = table(cases, cases_dir)
+    write_csv(rows, out / 'table.csv')
+    case_seconds = [json.loads((cases_dir / f"{c['id']}.json").read_text())['seconds']
+                    for c in cases]
+    meta = {'study': name, 'cases': len(cases), 'run_now': len(todo),
+            'wall_seconds_this_run': wall, 'case_seconds_total': sum(case_seconds),
+            'engine': 'serial' if serial else (scheduler or f'LocalCluster({workers})'),
+            'mesh': mesh, 'modes': N_MODES, 'versions': versions(),
+            'date': time.strftime('%Y-%m-%dT%H:%M:%S%z')}
+    meta_path.write_text(json.dumps(meta, indent=2))
+    if analyse:
+        import study_analysis
+        study_analysis.analyse(name, rows, out)
+    return rows, meta
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('name', choices=list(designs.DESIGNS))
+    ap.add_argument('--out', type=Path)
+    ap.add_argument('--serial', action='store_true', help='run in this process, no Dask')
+    ap.add_argument('--scheduler', help='address of a running Dask scheduler')
+    ap.add_argument('--workers', type=int, default=2, help='LocalCluster worker processes')
+    ap.add_argument('--mesh-size', type=float, default=MESH_SIZE, help='section size [m]')
+    ap.add_argument('--z-size', type=float, default=Z_SIZE, help='element length along z [m]')
+    ap.add_argument('--polyp-intervals', type=int, default=POLYP_INTERVALS)
+    a = ap.parse_args(argv)
+    rows, meta = run_study(a.name, a.out, a.serial, a.scheduler, a.workers, a.mesh_size,
+                           a.z_size, a.polyp_intervals)
+    print(f"{meta['cases']} cases ({meta['run_now']} run now) in "
+          f"{meta['wall_seconds_this_run']:.1f} s; wrote {a.out or 'results/study-' + a.name}/"
+          "table.csv, metadata.json and plots")
+
+
+if __name__ == '__main__':
+    sys.path.insert(0, str(Path(__file__).parent))
+    main()

@@ -1,0 +1,45 @@
+"""A pair with a polyp on one fold co-simulates through FMPy (2D full-order:
+the section through the polyp's centre), its wetted surface moved by the
+polyp; a polyp off the fold is refused at initialization, not a crash."""
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+
+import fmu_slaves
+
+POLYP = {'left.polyp': True, 'left.polyp.B': 1.0e-3, 'left.polyp.C': 0.3e-3}
+
+
+def run(fmu_path, **extra):
+    return simulate_fmu(fmu_path, stop_time=0.05, output_interval=1e-4,
+                        start_values={'p_sub': 800.0, **extra},
+                        output=['Q', 'A_min', 'gap_min', 'left.probe_ux', 'right.probe_ux'])
+
+
+def test_a_pair_with_a_polyp_on_the_left_fold_co_simulates(fmu_path):
+    healthy = run(fmu_path)
+    polyp = run(fmu_path, **POLYP)
+    for name in ['Q', 'A_min', 'left.probe_ux', 'right.probe_ux']:
+        assert np.all(np.isfinite(polyp[name])), name
+    # The polyp's peak, C = 0.3 mm high at the closest approach, stands in the
+    # gap (the posture is the healthy folds'): it narrows the smallest gap by
+    # at most C, and by more than half of it (contact pushes it partly back).
+    narrowing = healthy['gap_min'][0] - polyp['gap_min'][0]
+    assert 0.5 * 0.3e-3 < narrowing <= 0.3e-3 + 1e-12, narrowing
+    # The folds move, and differently: the polyp fold is heavier at the glottis.
+    late = polyp['time'] > 0.025
+    assert np.ptp(polyp['Q'][late]) > 1e-6
+    assert not np.allclose(polyp['left.probe_ux'], polyp['right.probe_ux'])
+
+
+def test_a_polyp_off_the_fold_is_refused_at_initialization(fmu_path, tmp_path):
+    unpacked = fmu_slaves.unpack('VocalFold', tmp_path)
+    s, vr = fmu_slaves.slave(unpacked)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setBoolean([vr['left.polyp']], [True])
+    s.setReal([vr['left.polyp.x_offset']], [-0.005])  # centre at x < 0: off the medial surface
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    s.freeInstance()

@@ -1,0 +1,96 @@
+"""The polyp studies' engine: the same study serially and on a Dask
+LocalCluster of two workers gives identical tables; a worker killed mid-case
+loses nothing (its case is rerun elsewhere); a finished case is not rerun.
+The cases are real 3D modal runs on a coarse mesh, to keep the test short."""
+
+import json
+import os
+import signal
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+import study
+import study_designs as designs
+
+MM = 1e-3
+COARSE = dict(mesh_size=8e-4, z_size=2.0e-3, polyp_intervals=6)
+CASES = [designs.make(A=a, B=1.0 * MM, C=c) for a in (1.5 * MM, 2.5 * MM) for c in (0.5 * MM, 1.5 * MM)]
+
+
+def run(tmp, **kw):
+    rows, meta = study.run_study('l16', out=tmp, cases=CASES, analyse=False, quiet=True,
+                                 **COARSE, **kw)
+    return (Path(tmp) / 'table.csv').read_text(), meta
+
+
+@pytest.fixture(scope='module')
+def serial_table(tmp_path_factory):
+    table, meta = run(tmp_path_factory.mktemp('serial'), serial=True)
+    assert meta['cases'] == len(CASES) + 2  # two footprints: two healthy references
+    return table
+
+
+def test_two_dask_workers_give_the_serial_table(serial_table, tmp_path):
+    table, meta = run(tmp_path, workers=2)
+    assert table == serial_table
+    pids = {json.loads(p.read_text())['worker_pid'] for p in (tmp_path / 'cases').glob('*.json')}
+    assert len(pids) == 2, "both workers took cases"
+
+
+def test_a_killed_worker_loses_only_its_case_and_that_one_is_rerun(serial_table, tmp_path):
+    from dask.distributed import Client, LocalCluster
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                           dashboard_address=':0')
+    client = Client(cluster)
+    killed = {}
+
+    def kill_a_busy_worker():
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            busy = {w: keys for w, keys in client.processing().items() if keys}
+            if busy:
+                worker, keys = next(iter(busy.items()))
+                pid = client.run(os.getpid, workers=[worker])[worker]
+                time.sleep(0.1)  # let the case's subprocess start
+                os.kill(pid, signal.SIGKILL)
+                killed.update(pid=pid, keys=list(keys))
+                return
+            time.sleep(0.02)
+
+    t = threading.Thread(target=kill_a_busy_worker)
+    t.start()
+    try:
+        table, _ = run(tmp_path, scheduler=cluster.scheduler_address)
+    finally:
+        t.join()
+        client.close()
+        cluster.close()
+    assert killed, "no worker was busy to kill"
+    assert table == serial_table, "nothing lost, nothing changed"
+    for key in killed['keys']:
+        row = json.loads((tmp_path / 'cases' / f"{key.removeprefix('case-')}.json").read_text())
+        assert row['worker_pid'] != killed['pid'], "the killed worker's case was rerun elsewhere"
+
+
+def test_finished_cases_are_not_rerun(serial_table, tmp_path):
+    run(tmp_path, serial=True)
+    stamps = {p.name: p.stat().st_mtime_ns for p in (tmp_path / 'cases').glob('*.json')}
+    victim = sorted(stamps)[0]
+    (tmp_path / 'cases' / victim).unlink()
+    table, meta = run(tmp_path, serial=True)
+    assert meta['run_now'] == 1
+    assert table == serial_table
+    for p in (tmp_path / 'cases').glob('*.json'):
+        if p.name != victim:
+            assert p.stat().st_mtime_ns == stamps[p.name]
+
+
+def test_l16_is_orthogonal():
+    # Every pair of columns holds each of the 16 level pairs exactly once.
+    rows = designs.l16_array()
+    for i in range(5):
+        for j in range(i + 1, 5):
+            assert len({(r[i], r[j]) for r in rows}) == 16
