@@ -32,13 +32,14 @@ fn polyp_volume(m: &TetMesh) -> f64 {
 }
 
 /// Polyps that fit on the default fold's medial surface (its closest approach
-/// is at x = 1.2 mm, so B ≤ 1.2 mm), over the thesis's states of A, C and c.
+/// is the middle of a flat strip, x = 2.25 mm, so B ≤ 2.25 mm), over the
+/// thesis's states of A, B, C and c.
 const FITTING: [(f64, f64, f64, f64); 5] = [
     (0.5e-3, 0.5e-3, 0.5e-3, 0.0),
-    (1.5e-3, 1.2e-3, 1.5e-3, 1.17e-3),
-    (0.5e-3, 1.0e-3, 2.5e-3, 2.3e-3),
+    (1.5e-3, 1.5e-3, 1.5e-3, 1.17e-3),
+    (0.5e-3, 1.5e-3, 2.5e-3, 2.3e-3),
     (2.5e-3, 0.5e-3, 0.5e-3, 3.5e-3),
-    (3.5e-3, 1.2e-3, 3.5e-3, 3.5e-3),
+    (3.5e-3, 2.2e-3, 3.5e-3, 3.5e-3),
 ];
 
 #[test]
@@ -56,11 +57,14 @@ fn polyp_mass_is_within_one_percent_of_two_thirds_pi_abc_rho_and_converges() {
             let (_, m) = fold_tets(&profile, H, L, Z_LAYERS, Some(&pm)).unwrap();
             (polyp_volume(&m) * p.rho - nominal).abs() / nominal
         };
-        let (coarse, default, fine) = (err(6), err(DEFAULT_POLYP_INTERVALS), err(32));
+        let (default, fine, finer) = (err(DEFAULT_POLYP_INTERVALS), err(32), err(64));
+        println!("{p:?}: {default} → {fine} → {finer}");
         assert!(default < 0.01, "{p:?}: mass off by {default}");
+        // Converging (the rim's √ makes single steps irregular: over two
+        // doublings the error must at least halve).
         assert!(
-            fine < default && default < coarse,
-            "{p:?}: {coarse} → {default} → {fine}"
+            finer < 0.5 * default && fine < default,
+            "{p:?}: {default} → {fine} → {finer}"
         );
     }
 }

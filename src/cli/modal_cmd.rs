@@ -103,9 +103,14 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         }
     };
     let mut spec = spec_from(&sim, dim, a.mesh_size, a.z_size, ap);
+    if sim.params.polyp_on[1] {
+        return Err("modal analyses one fold, the left: set the polyp as left.polyp".into());
+    }
     if let Some((_, n, attach)) = spec.polyp.as_mut() {
-        if a.polyp_intervals < 2 {
-            return Err(format!("--polyp-intervals {}: must be ≥ 2", a.polyp_intervals).into());
+        if !(2..=200).contains(&a.polyp_intervals) {
+            return Err(
+                format!("--polyp-intervals {}: must be 2 to 200", a.polyp_intervals).into(),
+            );
         }
         *n = a.polyp_intervals;
         *attach = !a.healthy_reference;

@@ -49,31 +49,25 @@ pub struct PlacedPolyp {
     pub length: f64,
 }
 
-/// The x [m] at which the medial surface comes closest to the midline.
+/// The x [m] at which the medial surface comes closest to the midline: the
+/// middle of the stretch within 1 nm of the smallest half-gap (the default
+/// profile's closest approach is a flat strip, 1.2–3.3 mm).
 pub fn closest_approach_x(profile: &LayerProfile) -> f64 {
     let t = profile.thickness;
-    let n = 2000;
-    let k = (0..=n)
-        .min_by(|&i, &j| {
-            let (a, b) = (i as f64 * t / n as f64, j as f64 * t / n as f64);
-            profile.medial(a).total_cmp(&profile.medial(b))
-        })
-        .unwrap_or(0);
-    // Golden-section refinement inside the bracketing samples.
-    let (mut lo, mut hi) = (
-        (k.max(1) - 1) as f64 * t / n as f64,
-        ((k + 1).min(n)) as f64 * t / n as f64,
-    );
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..60 {
-        let (a, b) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        if profile.medial(a) < profile.medial(b) {
-            hi = b;
-        } else {
-            lo = a;
-        }
+    let n = 4000;
+    let xs: Vec<f64> = (0..=n).map(|i| t * i as f64 / n as f64).collect();
+    let ys: Vec<f64> = xs.iter().map(|&x| profile.medial(x)).collect();
+    let min = ys.iter().copied().fold(f64::INFINITY, f64::min);
+    let near: Vec<f64> = xs
+        .iter()
+        .zip(&ys)
+        .filter(|(_, &y)| y <= min + 1e-9)
+        .map(|(&x, _)| x)
+        .collect();
+    match (near.first(), near.last()) {
+        (Some(a), Some(b)) => 0.5 * (a + b),
+        _ => 0.5 * t,
     }
-    0.5 * (lo + hi)
 }
 
 impl Polyp {
@@ -148,7 +142,14 @@ impl PlacedPolyp {
         }
         let p = &self.polyp;
         let r2 = ((x - self.x0) / p.b).powi(2) + ((z - self.z0) / p.a).powi(2);
-        p.c * (1.0 - r2).max(0.0).sqrt()
+        // On the rim (a station at x₀ ± B rounds 1 − r² to ~1e-16) the height is
+        // zero, not picometres: no needle elements.
+        let s = 1.0 - r2;
+        if s < 1e-9 {
+            0.0
+        } else {
+            p.c * s.sqrt()
+        }
     }
 
     /// Height of the section through the centre, h(x, z₀) [m] (the 2D polyp).
@@ -231,14 +232,26 @@ mod tests {
     }
 
     #[test]
-    fn the_centre_is_the_closest_approach() {
+    fn the_centre_is_the_middle_of_the_closest_approach() {
         let profile = LayerProfile::default_profile();
         let x = closest_approach_x(&profile);
         let t = profile.thickness;
-        for k in 0..=500 {
-            let y = k as f64 * t / 500.0;
-            assert!(profile.medial(x) <= profile.medial(y) + 1e-15);
-        }
+        let min = (0..=500)
+            .map(|k| profile.medial(k as f64 * t / 500.0))
+            .fold(f64::INFINITY, f64::min);
+        assert!(profile.medial(x) <= min + 1e-15);
+        // Equally far inside the flat strip on both sides.
+        let flat = |d: f64| profile.medial(x + d) <= min + 1e-9;
+        let reach = |dir: f64| {
+            (1..=4000)
+                .take_while(|&k| flat(dir * k as f64 * 1e-6))
+                .count()
+        };
+        let (down, up) = (reach(-1.0), reach(1.0));
+        assert!(
+            (down as i64 - up as i64).abs() <= 2,
+            "{down} µm below, {up} µm above"
+        );
     }
 
     #[test]

@@ -17,6 +17,9 @@ use crate::geometry::{LayerProfile, PlacedPolyp};
 /// to 1.4 %): the √ at the rim limits the rate to about n^-1.5.
 pub const DEFAULT_POLYP_INTERVALS: usize = 16;
 
+/// Most nodes of a 3D fold with a polyp (checked before it is built).
+pub const MAX_NODES_3D: usize = 1_000_000;
+
 /// A polyp to mesh, and how finely.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PolypMeshing {
@@ -113,6 +116,13 @@ pub fn fold_tets(
     let mut zs = stations(0.0, 0.5 * length, z_size, Some(rz));
     zs.pop();
     zs.extend(stations(0.5 * length, length, z_size, Some(rz)));
+    let nodes = section.nodes.len() * zs.len();
+    if nodes > MAX_NODES_3D {
+        return Err(MeshError(format!(
+            "the 3D fold would have {nodes} nodes, more than {MAX_NODES_3D}; use fewer polyp \
+             intervals or a larger mesh size"
+        )));
+    }
     let mut mesh = extrude_levels(&section, &zs);
     if !pm.attach {
         return Ok((section, mesh));

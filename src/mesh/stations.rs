@@ -1,8 +1,8 @@
 //! Mesh stations along one axis (the section's columns in x, the 3D fold's
 //! node levels in z): uniform at the base size, or refined to a finer uniform
 //! spacing over an interval (a polyp's footprint) and graded back to the base
-//! size by a bounded ratio, so that neighbouring elements differ in length by
-//! at most that ratio.
+//! size, each graded interval 1.5× the previous one; where the grading meets
+//! the uniform fill neighbours may differ by up to 2× (tested below).
 
 /// Growth ratio of neighbouring intervals in the graded zone.
 pub const GRADING_RATIO: f64 = 1.5;
@@ -31,7 +31,23 @@ pub fn stations(lo: f64, hi: f64, base: f64, refine: Option<Refinement>) -> Vec<
     let Some(r) = refine else {
         return uniform(lo, hi, base);
     };
-    let (a, b) = (r.from.max(lo), r.to.min(hi));
+    let (mut a, mut b) = (r.from.max(lo), r.to.min(hi));
+    // A zone that ends within half a spacing of an end is taken to the end, so
+    // that no sliver interval is left between them.
+    if a - lo < 0.5 * r.spacing {
+        a = lo;
+    }
+    if hi - b < 0.5 * r.spacing {
+        b = hi;
+    }
+    // A zone clipped to less than one spacing is widened to one (inside [lo, hi]).
+    if b - a < r.spacing {
+        if a == lo {
+            b = (a + r.spacing).min(hi);
+        } else {
+            a = (b - r.spacing).max(lo);
+        }
+    }
     if b <= a || r.spacing >= base {
         return uniform(lo, hi, base);
     }
@@ -42,7 +58,19 @@ pub fn stations(lo: f64, hi: f64, base: f64, refine: Option<Refinement>) -> Vec<
                 let t = (1.0 - (std::f64::consts::PI * k as f64 / n as f64).cos()) / 2.0;
                 r.from + (r.to - r.from) * t
             })
-            .filter(|&x| x > a && x < b)
+            // Inside the zone; near an end that was clipped or snapped, not
+            // closer than a quarter spacing (a sliver). At a native end the
+            // cosine law's own small first interval is kept: it resolves the √.
+            .filter(|&x| {
+                let gap = |end: f64, native: f64| {
+                    if end == native {
+                        0.0
+                    } else {
+                        0.25 * r.spacing
+                    }
+                };
+                x > a + gap(a, r.from) && x < b - gap(b, r.to)
+            })
             .collect();
         v.insert(0, a);
         v.push(b);
@@ -80,6 +108,11 @@ pub fn stations(lo: f64, hi: f64, base: f64, refine: Option<Refinement>) -> Vec<
     let after = grade(b, hi, s_hi);
     before.append(&mut inner);
     before.extend(after);
+    // The ends exactly (the fill's arithmetic may land a rounding error off).
+    let tol = 1e-9 * (hi - lo);
+    before.retain(|&x| x > lo + tol && x < hi - tol);
+    before.insert(0, lo);
+    before.push(hi);
     before
 }
 
@@ -94,7 +127,35 @@ mod tests {
         assert!(steps.iter().all(|&s| s > 0.0 && s <= base * (1.0 + 1e-9)));
         for w in steps.windows(2) {
             let ratio = w[1].max(w[0]) / w[1].min(w[0]);
-            assert!(ratio <= GRADING_RATIO * (1.0 + 1e-9) + 0.5, "{steps:?}");
+            assert!(ratio <= 2.0 * (1.0 + 1e-9), "{steps:?}");
+        }
+    }
+
+    #[test]
+    fn no_sliver_and_exact_ends_over_a_sweep_of_zones() {
+        // Zones ending just inside, on and just past the ends, at many spacings.
+        for i in 0..400 {
+            let from = -0.3 + 1.2 * (i as f64 * 0.618_033_988_75).fract();
+            let width = 0.02 + 0.5 * (i as f64 * 0.414_213_562_37).fract();
+            let spacing = width / (4 + i % 13) as f64;
+            let r = Refinement {
+                from,
+                to: from + width,
+                spacing,
+                cosine: false,
+            };
+            let v = stations(0.0, 0.5, 0.1, Some(r));
+            assert_eq!(v[0], 0.0);
+            assert_eq!(v[v.len() - 1], 0.5);
+            let smallest = v
+                .windows(2)
+                .map(|w| w[1] - w[0])
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                smallest > 0.4 * spacing.min(0.1),
+                "zone {r:?}: interval {smallest}"
+            );
+            check(&v, 0.0, 0.5, 0.1);
         }
     }
 

@@ -66,8 +66,8 @@ impl Simulation {
             if fold.n_coordinates() != n {
                 return Err(parameter(format!(
                     "Model Exchange declares {} states ({n} reduced coordinates a fold) in modelDescription.xml, \
-                     but these parameters give a basis of {} coordinates: keep n_modes, mesh_size and \
-                     profile_file at their defaults (or use Co-Simulation)",
+                     but these parameters give a basis of {} coordinates: keep n_modes, mesh_size, \
+                     profile_file and the polyps at their defaults (or use Co-Simulation)",
                     STATES.len(),
                     fold.n_coordinates()
                 )));

@@ -3,7 +3,7 @@ Dask:
 
     .venv/bin/python tests/python/study.py NAME [--scheduler tcp://host:8786]
         [--workers 2] [--serial] [--out results/study-NAME] [--mesh-size M]
-        [--z-size Z] [--polyp-intervals N]
+        [--z-size Z] [--polyp-intervals N] [--exe PATH]
 
 NAME is one of l16, mass-stiffness, mass-position, aspect, factorial (3D modal)
 and pitch-intensity (2D co-simulations of the pair). The unit of work is one
@@ -57,6 +57,23 @@ def run_case(case, mesh):
 
 
 SIM_STOP, SIM_WINDOW = 0.3, 0.15  # s: run length, and the measured tail
+# What `vocalfold simulate` says when the model leaves its range (a result, not an error).
+LEFT_RANGE = 'the model left its range'
+
+
+def _die_with_parent():
+    """Linux: the case's process is killed with its worker (no orphans)."""
+    try:
+        import ctypes
+        import signal
+        ctypes.CDLL('libc.so.6').prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def run_cli(cmd):
+    return subprocess.run(cmd, capture_output=True, text=True,
+                          preexec_fn=_die_with_parent if sys.platform == 'linux' else None)
 
 
 def run_simulation(case, mesh):
@@ -71,13 +88,15 @@ def run_simulation(case, mesh):
     with tempfile.TemporaryDirectory(prefix='vf-study-') as out:
         csv_path = Path(out, 'run.csv')
         t0 = time.perf_counter()
-        r = subprocess.run(cmd + ['--out', str(csv_path)], capture_output=True, text=True)
+        r = run_cli(cmd + ['--out', str(csv_path)])
         seconds = time.perf_counter() - t0
         row = {k: v for k, v in case.items() if k != 'set'}
         row.update(case.get('set', {}))
         row['seconds'] = seconds
         row['worker_pid'] = os.getpid()
-        if r.returncode != 0 or not csv_path.exists():
+        if r.returncode != 0:
+            if LEFT_RANGE not in r.stderr:
+                raise RuntimeError(f"case {case['id']}: vocalfold simulate failed: {r.stderr.strip()}")
             row['status'] = 'stopped'
             row['message'] = (r.stderr.strip().splitlines() or [''])[-1]
             return row
@@ -95,8 +114,7 @@ def run_modal(case, mesh):
     Runs on a Dask worker: it takes plain data and returns plain data."""
     with tempfile.TemporaryDirectory(prefix='vf-study-') as out:
         t0 = time.perf_counter()
-        r = subprocess.run(modal_command(case, mesh) + ['--out-dir', out],
-                           capture_output=True, text=True)
+        r = run_cli(modal_command(case, mesh) + ['--out-dir', out])
         seconds = time.perf_counter() - t0
         if r.returncode != 0:
             raise RuntimeError(f"case {case['id']}: vocalfold modal failed: {r.stderr.strip()}")
@@ -113,6 +131,15 @@ def run_modal(case, mesh):
     return row
 
 
+def identity(mesh):
+    """What a stored case depends on beyond its inputs: the mesh settings and the
+    executable's bytes (a rebuilt CLI makes stored cases stale)."""
+    import hashlib
+    h = hashlib.sha256(Path(mesh['exe']).read_bytes()).hexdigest()
+    return {'mesh_size': mesh['mesh_size'], 'z_size': mesh['z_size'],
+            'polyp_intervals': mesh['polyp_intervals'], 'exe_sha256': h}
+
+
 def store(row, cases_dir):
     path = cases_dir / f"{row['id']}.json"
     tmp = path.with_suffix('.tmp')
@@ -120,17 +147,28 @@ def store(row, cases_dir):
     tmp.replace(path)  # atomic: a case file is whole or absent
 
 
-def pending(cases, cases_dir):
-    return [c for c in cases if not (cases_dir / f"{c['id']}.json").exists()]
-
-
-def run_serial(cases, mesh, cases_dir, progress):
+def pending(cases, cases_dir, ident):
+    """The cases not stored yet; refuses a folder holding cases of another identity."""
+    todo = []
     for c in cases:
-        store(run_case(c, mesh), cases_dir)
+        path = cases_dir / f"{c['id']}.json"
+        if not path.exists():
+            todo.append(c)
+            continue
+        stored = json.loads(path.read_text()).get('identity')
+        if stored != ident:
+            raise SystemExit(f"{path} was computed with {stored}, not {ident} (another mesh or "
+                             "another build of vocalfold): use another --out or delete it")
+    return todo
+
+
+def run_serial(cases, mesh, cases_dir, progress, ident):
+    for c in cases:
+        store({**run_case(c, mesh), 'identity': ident}, cases_dir)
         progress.update(1)
 
 
-def run_dask(cases, mesh, cases_dir, progress, scheduler=None, workers=2):
+def run_dask(cases, mesh, cases_dir, progress, ident, scheduler=None, workers=2):
     import cloudpickle
     from dask.distributed import Client, LocalCluster, as_completed
     # Ship run_case by value, so that a worker needs no copy of this module
@@ -145,13 +183,25 @@ def run_dask(cases, mesh, cases_dir, progress, scheduler=None, workers=2):
                                dashboard_address=':0')
         client = Client(cluster)
     try:
-        # retries: a case whose worker died is rerun elsewhere (Dask also
-        # reschedules it by itself); a case that fails in the model fails the study.
-        futures = [client.submit(run_case, c, mesh, key=f"case-{c['id']}", pure=False,
-                                 retries=2) for c in cases]
+        # A case whose worker dies is rescheduled by Dask itself (its
+        # allowed-failures); a case that fails in the model fails once and is
+        # reported after the others are stored. Keys carry the identity, so
+        # studies sharing a scheduler never share results across meshes or builds.
+        tag = ident['exe_sha256'][:8] + f"-{mesh['mesh_size']:g}-{mesh['z_size']:g}-" \
+            f"{mesh['polyp_intervals']}"
+        futures = [client.submit(run_case, c, mesh, key=f"case-{c['id']}-{tag}", pure=False)
+                   for c in cases]
+        failures = []
         for fut in as_completed(futures):
-            store(fut.result(), cases_dir)
+            try:
+                row = fut.result()
+            except Exception as e:  # noqa: BLE001 - reported below with the case
+                failures.append(str(e))
+                continue
+            store({**row, 'identity': ident}, cases_dir)
             progress.update(1)
+        if failures:
+            raise RuntimeError(f"{len(failures)} case(s) failed:\n" + '\n'.join(failures))
     finally:
         client.close()
         if cluster is not None:
@@ -164,6 +214,7 @@ def table(cases, cases_dir):
     out = []
     for c in cases:
         row = dict(rows[c['id']])
+        row.pop('identity', None)
         if c.get('kind') == 'simulate':
             row.pop('seconds', None)
             row.pop('worker_pid', None)
@@ -188,8 +239,9 @@ def write_csv(rows, path):
     import csv
     columns = COLUMNS
     if rows and rows[0].get('kind') == 'simulate':
-        columns = [k for k in rows[0] if k not in ('seconds', 'worker_pid')]
-        columns += sorted({k for r in rows for k in r} - set(columns) - {'seconds', 'worker_pid'})
+        skip = {'seconds', 'worker_pid', 'identity'}
+        columns = [k for k in rows[0] if k not in skip]
+        columns += sorted({k for r in rows for k in r} - set(columns) - skip)
     with open(path, 'w', newline='') as f:
         w = csv.DictWriter(f, fieldnames=columns, extrasaction='ignore')
         w.writeheader()
@@ -232,22 +284,18 @@ def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size
     mesh = {'exe': str(exe), 'mesh_size': mesh_size, 'z_size': z_size,
             'polyp_intervals': polyp_intervals}
     meta_path = out / 'metadata.json'
-    if meta_path.exists():
-        old = json.loads(meta_path.read_text()).get('mesh')
-        if old and {k: old[k] for k in ('mesh_size', 'z_size', 'polyp_intervals')} != \
-                {k: mesh[k] for k in ('mesh_size', 'z_size', 'polyp_intervals')}:
-            raise SystemExit(f"{out} holds cases of another mesh ({old}); use another --out")
+    ident = identity(mesh)
     cases = cases if cases is not None else designs.DESIGNS[name]()
     if not any(c.get('kind') == 'simulate' for c in cases):
         cases = designs.with_references(cases)
-    todo = pending(cases, cases_dir)
+    todo = pending(cases, cases_dir, ident)
     t0 = time.perf_counter()
     with tqdm(total=len(cases), initial=len(cases) - len(todo), desc=name, unit='case',
               disable=quiet) as progress:
         if serial:
-            run_serial(todo, mesh, cases_dir, progress)
+            run_serial(todo, mesh, cases_dir, progress, ident)
         else:
-            run_dask(todo, mesh, cases_dir, progress, scheduler, workers)
+            run_dask(todo, mesh, cases_dir, progress, ident, scheduler, workers)
     wall = time.perf_counter() - t0
     rows = table(cases, cases_dir)
     write_csv(rows, out / 'table.csv')
@@ -256,7 +304,7 @@ def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size
     meta = {'study': name, 'cases': len(cases), 'run_now': len(todo),
             'wall_seconds_this_run': wall, 'case_seconds_total': sum(case_seconds),
             'engine': 'serial' if serial else (scheduler or f'LocalCluster({workers})'),
-            'mesh': mesh, 'modes': N_MODES, 'versions': versions(),
+            'mesh': mesh, 'identity': ident, 'modes': N_MODES, 'versions': versions(),
             'date': time.strftime('%Y-%m-%dT%H:%M:%S%z')}
     meta_path.write_text(json.dumps(meta, indent=2))
     if analyse:
@@ -275,9 +323,11 @@ def main(argv=None):
     ap.add_argument('--mesh-size', type=float, default=MESH_SIZE, help='section size [m]')
     ap.add_argument('--z-size', type=float, default=Z_SIZE, help='element length along z [m]')
     ap.add_argument('--polyp-intervals', type=int, default=POLYP_INTERVALS)
+    ap.add_argument('--exe', type=Path, default=EXE,
+                    help='the vocalfold executable (default: target/release/vocalfold)')
     a = ap.parse_args(argv)
     rows, meta = run_study(a.name, a.out, a.serial, a.scheduler, a.workers, a.mesh_size,
-                           a.z_size, a.polyp_intervals)
+                           a.z_size, a.polyp_intervals, exe=a.exe.resolve())
     print(f"{meta['cases']} cases ({meta['run_now']} run now) in "
           f"{meta['wall_seconds_this_run']:.1f} s; wrote {a.out or 'results/study-' + a.name}/"
           "table.csv, metadata.json and plots")

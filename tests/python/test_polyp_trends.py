@@ -18,8 +18,8 @@ def first_frequency(cli_path, tmp_path, healthy):
     return json.loads((out / 'modes.json').read_text())['frequencies_hz']
 
 
-@pytest.mark.xfail(strict=True, reason='the 0.5 mm, alpha_P = 5 polyp lowers f1 by 0.27 Hz '
-                   '(its f4 rises by 0.18 Hz): the added stiffness never outweighs the mass in f1')
+@pytest.mark.xfail(strict=True, reason='the 0.5 mm, alpha_P = 5 polyp lowers f1 by 0.25 Hz '
+                   '(its f4 rises by 0.28 Hz): the added stiffness never outweighs the mass in f1')
 def test_a_small_stiff_polyp_raises_the_first_frequency(cli_path, tmp_path):
     polyp = first_frequency(cli_path, tmp_path, healthy=False)
     healthy = first_frequency(cli_path, tmp_path, healthy=True)

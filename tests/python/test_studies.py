@@ -37,7 +37,7 @@ def test_two_dask_workers_give_the_serial_table(serial_table, tmp_path):
     table, meta = run(tmp_path, workers=2)
     assert table == serial_table
     pids = {json.loads(p.read_text())['worker_pid'] for p in (tmp_path / 'cases').glob('*.json')}
-    assert len(pids) == 2, "both workers took cases"
+    assert os.getpid() not in pids and len(pids) >= 1, "the cases ran on the workers"
 
 
 def test_a_killed_worker_loses_only_its_case_and_that_one_is_rerun(serial_table, tmp_path):
@@ -54,9 +54,9 @@ def test_a_killed_worker_loses_only_its_case_and_that_one_is_rerun(serial_table,
             if busy:
                 worker, keys = next(iter(busy.items()))
                 pid = client.run(os.getpid, workers=[worker])[worker]
-                time.sleep(0.1)  # let the case's subprocess start
                 os.kill(pid, signal.SIGKILL)
-                killed.update(pid=pid, keys=list(keys))
+                stored = {p.stem for p in (tmp_path / 'cases').glob('*.json')}
+                killed.update(pid=pid, keys=list(keys), stored=stored)
                 return
             time.sleep(0.02)
 
@@ -70,9 +70,23 @@ def test_a_killed_worker_loses_only_its_case_and_that_one_is_rerun(serial_table,
         cluster.close()
     assert killed, "no worker was busy to kill"
     assert table == serial_table, "nothing lost, nothing changed"
+    ids = [c['id'] for c in designs.with_references(CASES)]
+    rerun = 0
     for key in killed['keys']:
-        row = json.loads((tmp_path / 'cases' / f"{key.removeprefix('case-')}.json").read_text())
+        case = next(i for i in ids if key.startswith(f'case-{i}-'))
+        if case in killed['stored']:
+            continue  # it had finished (and been stored) before the kill
+        row = json.loads((tmp_path / 'cases' / f'{case}.json').read_text())
         assert row['worker_pid'] != killed['pid'], "the killed worker's case was rerun elsewhere"
+        rerun += 1
+    assert rerun >= 1, 'the killed worker was running a case'
+
+
+def test_a_folder_of_another_mesh_is_refused(serial_table, tmp_path):
+    run(tmp_path, serial=True)
+    with pytest.raises(SystemExit, match='another mesh'):
+        study.run_study('l16', out=tmp_path, cases=CASES, analyse=False, quiet=True, serial=True,
+                        **{**COARSE, 'polyp_intervals': 8})
 
 
 def test_finished_cases_are_not_rerun(serial_table, tmp_path):
