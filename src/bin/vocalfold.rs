@@ -33,6 +33,15 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Like any Unix filter, end quietly when the reader of our output goes away
+    // (`vocalfold modal | head -1`) instead of panicking in println!. Rust sets
+    // SIGPIPE to "ignore" before main; this restores the default. The library
+    // (the FMU) never touches the host's signals.
+    #[cfg(unix)]
+    // SAFETY: called once at start-up, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let args = Args::parse();
     let result = match args.command {
         Command::Simulate(a) => cli::simulate(&a),
