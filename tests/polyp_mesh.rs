@@ -18,7 +18,7 @@ fn polyp(a: f64, b: f64, c: f64, shift: f64) -> Polyp {
 
 fn meshing(p: Polyp, intervals: usize) -> PolypMeshing {
     PolypMeshing {
-        placed: p.place(&LayerProfile::default_profile(), L),
+        placed: p.place(&LayerProfile::default_profile(), L).unwrap(),
         intervals,
         attach: true,
     }

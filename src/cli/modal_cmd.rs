@@ -142,8 +142,7 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         "solve_seconds": r.solve_seconds,
         "nnz_K": r.k.values().len(),
         "healthy_reference": a.healthy_reference,
-        "polyp": spec.polyp.map(|(p, n, _)| {
-            let placed = p.place(&profile, spec.length);
+        "polyp": spec.polyp.zip(r.polyp).map(|((p, n, _), placed)| {
             // The 2D section stands for a polyp uniform along the fold length.
             let mesh_mass = r.region_volume(Layer::Polyp) * p.rho;
             serde_json::json!({

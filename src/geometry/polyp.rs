@@ -97,9 +97,9 @@ impl Polyp {
         2.0 / 3.0 * std::f64::consts::PI * self.a * self.b * self.c
     }
 
-    /// Checks the axes and the position against the fold (`length` the fold's
-    /// length in phonation [m]).
-    pub fn check(&self, profile: &LayerProfile, length: f64) -> Result<(), String> {
+    /// The polyp placed on a fold with `profile` and length `length` [m] (in
+    /// phonation), its axes and position checked against the fold.
+    pub fn place(&self, profile: &LayerProfile, length: f64) -> Result<PlacedPolyp, String> {
         for (name, v) in [("A", self.a), ("B", self.b), ("C", self.c)] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("polyp.{name} = {v} m must be > 0"));
@@ -119,18 +119,13 @@ impl Polyp {
                 self.x_offset, profile.thickness
             ));
         }
-        Ok(())
-    }
-
-    /// The polyp placed on a fold with `profile` and length `length` [m].
-    pub fn place(&self, profile: &LayerProfile, length: f64) -> PlacedPolyp {
-        PlacedPolyp {
+        Ok(PlacedPolyp {
             polyp: *self,
-            x0: closest_approach_x(profile) + self.x_offset,
+            x0,
             z0: 0.5 * length - self.shift,
             thickness: profile.thickness,
             length,
-        }
+        })
     }
 }
 
@@ -215,7 +210,9 @@ mod tests {
     #[test]
     fn an_uncut_polyp_has_the_half_ellipsoid_volume() {
         let profile = LayerProfile::default_profile();
-        let p = polyp(1.5e-3, 1.0e-3, 0.5e-3, 1.17e-3).place(&profile, 0.014);
+        let p = polyp(1.5e-3, 1.0e-3, 0.5e-3, 1.17e-3)
+            .place(&profile, 0.014)
+            .unwrap();
         let rel = p.volume() / p.polyp.nominal_volume() - 1.0;
         assert!(rel.abs() < 1e-9, "{rel}");
     }
@@ -225,7 +222,9 @@ mod tests {
         // Centred on the wall z = 0 (shift = L/2 would be refused; build by hand):
         // exactly half of it remains.
         let profile = LayerProfile::default_profile();
-        let mut p = polyp(2.5e-3, 1.0e-3, 0.5e-3, 0.0).place(&profile, 0.014);
+        let mut p = polyp(2.5e-3, 1.0e-3, 0.5e-3, 0.0)
+            .place(&profile, 0.014)
+            .unwrap();
         p.z0 = 0.0;
         let rel = p.volume() / (0.5 * p.polyp.nominal_volume()) - 1.0;
         assert!(rel.abs() < 1e-9, "{rel}");
@@ -258,11 +257,11 @@ mod tests {
     fn positions_off_the_fold_are_refused() {
         let profile = LayerProfile::default_profile();
         assert!(polyp(1e-3, 1e-3, 1e-3, 7e-3)
-            .check(&profile, 0.014)
+            .place(&profile, 0.014)
             .is_err());
-        assert!(polyp(0.0, 1e-3, 1e-3, 0.0).check(&profile, 0.014).is_err());
+        assert!(polyp(0.0, 1e-3, 1e-3, 0.0).place(&profile, 0.014).is_err());
         assert!(polyp(1e-3, 1e-3, 1e-3, 3.5e-3)
-            .check(&profile, 0.014)
+            .place(&profile, 0.014)
             .is_ok());
     }
 }

@@ -5,11 +5,12 @@
 //! (`stations`), and the polyp is stacked onto the medial surface
 //! (`polyp_mesh`).
 
+use super::section_mesher::check_size;
 use super::{
     attach_polyp_3d, attach_polyp_section, extrude, extrude_levels, mesh_section,
     mesh_section_columns, stations, MeshError, Refinement, TetMesh, TriMesh,
 };
-use crate::geometry::{LayerProfile, PlacedPolyp};
+use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 
 /// Intervals across the footprint's diameter (2B in x, 2A in z, or the part of
 /// it on the fold). With 16, the piecewise-linear polyp keeps its volume to
@@ -32,6 +33,22 @@ pub struct PolypMeshing {
 }
 
 impl PolypMeshing {
+    /// `polyp` placed on the fold (checked against it) and meshed with
+    /// `intervals` across its footprint; `attach` false: the healthy fold on its mesh.
+    pub fn new(
+        polyp: &Polyp,
+        profile: &LayerProfile,
+        length: f64,
+        intervals: usize,
+        attach: bool,
+    ) -> Result<Self, String> {
+        Ok(Self {
+            placed: polyp.place(profile, length)?,
+            intervals,
+            attach,
+        })
+    }
+
     /// Refinement over [centre − r, centre + r], `intervals` across the part on
     /// the fold (`lo`..`hi`).
     fn refinement(&self, centre: f64, r: f64, lo: f64, hi: f64, cosine: bool) -> Refinement {
@@ -73,8 +90,8 @@ pub fn fold_section(
     let Some(pm) = polyp else {
         return mesh_section(profile, h);
     };
-    mesh_section(profile, h)?; // the size checks
-                               // A section's polyp is a semi-ellipse: cosine stations resolve its ends.
+    check_size(profile, h)?;
+    // A section's polyp is a semi-ellipse: cosine stations resolve its ends.
     let r = pm.x_refinement(true);
     let xs = stations(0.0, profile.thickness, h, Some(r));
     let mut mesh = mesh_section_columns(profile, h, &xs)?;
@@ -106,7 +123,7 @@ pub fn fold_tets(
         let tets = extrude(&section, length, z_layers);
         return Ok((section, tets));
     };
-    mesh_section(profile, h)?;
+    check_size(profile, h)?;
     // In 3D the rim crosses the tensor grid obliquely: uniform stations.
     let rx = pm.x_refinement(false);
     let xs = stations(0.0, profile.thickness, h, Some(rx));

@@ -46,11 +46,16 @@ pub struct TriMesh {
     pub medial_nodes: Vec<usize>,
 }
 
+/// Twice the signed area of the triangle (a, b, c) (positive when counter-clockwise).
+pub fn twice_signed_area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+}
+
 impl TriMesh {
     /// Twice the signed area of triangle `t` (positive when counter-clockwise).
     pub fn twice_area(&self, t: usize) -> f64 {
         let [a, b, c] = self.triangles[t].map(|i| self.nodes[i]);
-        (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+        twice_signed_area(a, b, c)
     }
 
     /// The smallest interior angle of all triangles, in degrees.

@@ -69,8 +69,7 @@ pub fn attach_polyp_section(
                 }
                 let mut t = tri;
                 let [a, b, c] = t.map(|i| mesh.nodes[i]);
-                let twice = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-                if twice < 0.0 {
+                if super::twice_signed_area(a, b, c) < 0.0 {
                     t.swap(1, 2);
                 }
                 mesh.triangles.push(t);

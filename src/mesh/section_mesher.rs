@@ -35,6 +35,15 @@ fn unstretched(xi: f64, h: f64, total: f64) -> f64 {
 
 /// Meshes the section with element size `h` [m] at the medial surface.
 pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError> {
+    check_size(profile, h)?;
+    let t = profile.thickness;
+    let nx = (t / h).ceil() as usize;
+    let xs: Vec<f64> = (0..=nx).map(|i| t * i as f64 / nx as f64).collect();
+    mesh_section_columns(profile, h, &xs)
+}
+
+/// The range of the element size `h` [m] at the medial surface.
+pub(super) fn check_size(profile: &LayerProfile, h: f64) -> Result<(), MeshError> {
     let t = profile.thickness;
     if !(h.is_finite() && h > 0.0 && h <= t / 2.0) {
         return Err(MeshError(format!(
@@ -48,9 +57,7 @@ pub fn mesh_section(profile: &LayerProfile, h: f64) -> Result<TriMesh, MeshError
             t / 400.0
         )));
     }
-    let nx = (t / h).ceil() as usize;
-    let xs: Vec<f64> = (0..=nx).map(|i| t * i as f64 / nx as f64).collect();
-    mesh_section_columns(profile, h, &xs)
+    Ok(())
 }
 
 /// Meshes the section with node columns at the stations `xs` (strictly
@@ -60,6 +67,7 @@ pub fn mesh_section_columns(
     h: f64,
     xs: &[f64],
 ) -> Result<TriMesh, MeshError> {
+    check_size(profile, h)?;
     let t = profile.thickness;
     if xs.len() < 2
         || xs[0] != 0.0

@@ -10,7 +10,7 @@ use crate::assembly::{
     tet_matrices, tri_matrices, tri_section_matrices, DofMap, RegionMaterials, SymMatrix,
 };
 use crate::element::tri3::ZModes;
-use crate::geometry::{LayerProfile, Polyp};
+use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 use crate::mesh::{fold_section, fold_tets, Layer, PolypMeshing, TetMesh, TriMesh};
 use crate::solver::{lowest_modes_ordered, nested_dissection, Modes, DENSE_LIMIT};
 use std::time::Instant;
@@ -74,6 +74,8 @@ pub struct FoldModal {
     pub modes: Modes,
     /// Fold length L [m].
     pub length: f64,
+    /// The polyp as placed and meshed (attached or not).
+    pub polyp: Option<PlacedPolyp>,
     /// Wall-clock seconds of assembly and of the eigen-solution.
     pub assembly_seconds: f64,
     pub solve_seconds: f64,
@@ -92,17 +94,12 @@ pub fn fold_modes(
     count: usize,
 ) -> Result<FoldModal, String> {
     let t0 = Instant::now();
-    let polyp = match spec.polyp {
-        Some((p, intervals, attach)) => {
-            p.check(profile, spec.length)?;
-            Some(PolypMeshing {
-                placed: p.place(profile, spec.length),
-                intervals,
-                attach,
-            })
-        }
-        None => None,
-    };
+    let polyp = spec
+        .polyp
+        .map(|(p, intervals, attach)| {
+            PolypMeshing::new(&p, profile, spec.length, intervals, attach)
+        })
+        .transpose()?;
     let (section, mut tets) = match spec.dim {
         Dim::Two => (
             fold_section(profile, spec.section_size, polyp.as_ref()).map_err(|e| e.to_string())?,
@@ -173,6 +170,7 @@ pub fn fold_modes(
         m,
         modes,
         length: spec.length,
+        polyp: polyp.map(|pm| pm.placed),
         assembly_seconds,
         solve_seconds,
     })

@@ -22,20 +22,6 @@ use crate::model_description::{DERIVATIVES, STATES};
 /// The medial displacement that sets the nominal of a coordinate [m].
 const NOMINAL_DISPLACEMENT: f64 = 1e-4;
 
-/// rᵢ: the largest medial displacement of basis vector i per unit coordinate [m/(m·kg^½)].
-fn reach(b: &super::reduction::ReducedBasis, i: usize) -> f64 {
-    let r = b
-        .medial
-        .column(i)
-        .iter()
-        .fold(0.0f64, |m, v| m.max(v.abs()));
-    if r > 0.0 {
-        r
-    } else {
-        1.0
-    }
-}
-
 fn per_fold() -> usize {
     STATES.len() / 4
 }
@@ -102,7 +88,7 @@ impl Simulation {
                 .reduced_basis()
                 .expect("checked: reduced");
             for i in 0..n {
-                let r = reach(b, i);
+                let r = b.reach[i];
                 x[2 * side * n + i] = r * s.u[i];
                 x[(2 * side + 1) * n + i] = r * s.v[i];
             }
@@ -127,7 +113,7 @@ impl Simulation {
                 .expect("checked: reduced");
             let s = &mut run.state.folds[side];
             for i in 0..n {
-                let r = reach(b, i);
+                let r = b.reach[i];
                 s.u[i] = x[2 * side * n + i] / r;
                 s.v[i] = x[(2 * side + 1) * n + i] / r;
             }
@@ -152,7 +138,7 @@ impl Simulation {
             let s = &run.state.folds[side];
             let (dq, dv) = dx[2 * side * n..(2 * side + 2) * n].split_at_mut(n);
             for i in 0..n {
-                let (r, l) = (reach(b, i), b.lambda[i]);
+                let (r, l) = (b.reach[i], b.lambda[i]);
                 dq[i] = r * s.v[i];
                 dv[i] = r * (loads[side][i] - (alpha + beta * l) * s.v[i] - l * s.u[i]);
             }

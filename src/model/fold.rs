@@ -117,17 +117,12 @@ impl Fold {
             m.check()?;
         }
         let l = spec.length;
-        let polyp = match spec.polyp {
-            Some((p, attach)) => {
-                p.check(spec.profile, l)?;
-                Some(PolypMeshing {
-                    placed: p.place(spec.profile, l),
-                    intervals: DEFAULT_POLYP_INTERVALS,
-                    attach,
-                })
-            }
-            None => None,
-        };
+        let polyp = spec
+            .polyp
+            .map(|(p, attach)| {
+                PolypMeshing::new(&p, spec.profile, l, DEFAULT_POLYP_INTERVALS, attach)
+            })
+            .transpose()?;
         let mesh = fold_section(spec.profile, spec.mesh_size, polyp.as_ref())
             .map_err(|e| e.to_string())?;
         let per_node = match spec.ap {

@@ -30,6 +30,10 @@ pub struct ReducedBasis {
     pub medial: DMatrix<f64>,
     /// Its V rows, where contact acts (m × N).
     pub contact: DMatrix<f64>,
+    /// rᵢ: the largest medial displacement of basis vector i per unit
+    /// coordinate [m/(m·kg^½)] (1 where it has none): the scale of Model
+    /// Exchange's states.
+    pub reach: Vec<f64>,
     /// Free-vibration modes kept, and static vectors added.
     pub n_modes: usize,
     pub n_static: usize,
@@ -134,11 +138,22 @@ impl ReducedBasis {
         let count = lambda.len();
         let medial = DMatrix::from_fn(medial_eqs.len(), count, |i, j| psi[(medial_eqs[i], j)]);
         let contact = DMatrix::from_fn(medial_eqs.len() / 2, count, |k, j| medial[(2 * k + 1, j)]);
+        let reach = (0..count)
+            .map(|j| {
+                let r = medial.column(j).iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if r > 0.0 {
+                    r
+                } else {
+                    1.0
+                }
+            })
+            .collect();
         Ok(Self {
             psi,
             lambda,
             medial,
             contact,
+            reach,
             n_modes,
             n_static: keep.len(),
         })
