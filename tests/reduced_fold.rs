@@ -8,6 +8,8 @@
 //! - Rayleigh–Ritz: the kept modes' frequencies are the full ones, and every
 //!   reduced eigenvalue bounds the full one of the same rank from above.
 
+mod common;
+
 use vocalfold::model::{Inputs, Simulation, VocalFoldPair};
 use vocalfold::model_description::vr;
 use vocalfold::solver::lowest_modes;
@@ -33,13 +35,7 @@ fn run(reduction: i32, n_modes: i32, mesh: f64, p_sub: f64, t: f64, h: f64) -> V
     sim.set_integer(vr::N_MODES, n_modes).unwrap();
     sim.set_real(vr::P_SUB, p_sub).unwrap();
     sim.initialize().unwrap();
-    let mut rows = Vec::new();
-    for _ in 0..(t / h).round() as usize {
-        sim.do_step(h).unwrap();
-        let o = sim.outputs().unwrap();
-        rows.push([o.q, o.a_min, o.probe[1][1], o.contact_force]);
-    }
-    rows
+    common::record(&mut sim, t, h)
 }
 
 #[test]
@@ -56,24 +52,7 @@ fn a_complete_basis_repeats_the_full_order_run() {
     for reduction in [1, 2] {
         // Every mode of the free fold, or of the fold with its medial DOFs held.
         let reduced = run(reduction, n as i32, COARSE_MESH, 800.0, 0.03, 1e-4);
-        same_run(&full, &reduced);
-    }
-}
-
-fn same_run(full: &[[f64; 4]], reduced: &[[f64; 4]]) {
-    let scale: [f64; 4] =
-        std::array::from_fn(|c| full.iter().fold(0.0f64, |m, r| m.max(r[c].abs())));
-    assert!(scale[0] > 1e-5, "the folds should move");
-    for (a, b) in full.iter().zip(reduced) {
-        for c in 0..4 {
-            let tol = 1e-6 * scale[c].max(1e-12);
-            assert!(
-                (a[c] - b[c]).abs() <= tol,
-                "output {c}: {} vs {}",
-                a[c],
-                b[c]
-            );
-        }
+        common::same_run(&full, &reduced, false);
     }
 }
 

@@ -18,7 +18,7 @@ use vocalfold::element::tri3::ZModes;
 use vocalfold::geometry::LayerProfile;
 use vocalfold::material::TransverselyIsotropic;
 use vocalfold::mesh::{extrude, mesh_section};
-use vocalfold::modal::ApModel;
+use vocalfold::modal::{ApModel, Dim};
 use vocalfold::model::fold::{Fold, FoldSpec};
 use vocalfold::model::{Inputs, Parameters, Simulation, VocalFoldPair, LEFT};
 use vocalfold::model_description::vr;
@@ -124,7 +124,9 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
         fibre: [0, 1, 2].map(|l| p.fibre_stress(LEFT, l)),
         elongation: p.elongation,
         length: p.posture_length(),
+        dim: Dim::Two,
         ap: ApModel::Clamped,
+        z_size: 0.0,
         damping: Rayleigh::NONE,
         dynamic_tension: false,
         reduced_modes: None,
@@ -134,7 +136,7 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
     // The medial nodes' (x, y) forces, node-major.
     let n = 2 * fold.medial_rest().len();
     let mut surface = Vec::new();
-    fold.medial_at(&vec![0.0; n], 1.0, 0.0, &mut surface);
+    fold.medial_at(&vec![0.0; n], 0, 1.0, 0.0, &mut surface);
     let (pressure, weight) = (640.0, 3.5e-3);
     let mut f = vec![0.0; n];
     fold.add_pressure_forces(&surface, |_| pressure, weight, &mut f);

@@ -19,6 +19,8 @@ pub struct Slices {
     pub shape: Vec<f64>,
     /// Fold length L [m].
     pub length: f64,
+    /// The slice nearest mid-length (where the probe and `x_sep` are reported).
+    pub middle: usize,
 }
 
 impl Slices {
@@ -34,8 +36,39 @@ impl Slices {
         Self {
             shape: z.iter().map(|&z| (PI * z / length).sin()).collect(),
             width: vec![2.0 * dz; n / 2],
+            middle: n / 2 - 1,
             z,
             length,
+        }
+    }
+
+    /// The node planes of a 3D fold: one slice at each level `zs` [m] (the
+    /// interior levels, ascending), of its tributary width (half the distance
+    /// to each neighbour; the fixed end planes at 0 and `length` bound the
+    /// first and last), shape value 1 (the slice moves with its own nodes).
+    pub fn planes(zs: &[f64], length: f64) -> Self {
+        assert!(!zs.is_empty(), "a 3D fold has at least one interior level");
+        let n = zs.len();
+        let width = (0..n)
+            .map(|j| {
+                let lo = if j > 0 { zs[j - 1] } else { 0.0 };
+                let hi = if j + 1 < n { zs[j + 1] } else { length };
+                0.5 * (hi - lo)
+            })
+            .collect();
+        let middle = (0..n)
+            .min_by(|&a, &b| {
+                (zs[a] - 0.5 * length)
+                    .abs()
+                    .total_cmp(&(zs[b] - 0.5 * length).abs())
+            })
+            .expect("not empty");
+        Self {
+            z: zs.to_vec(),
+            width,
+            shape: vec![1.0; n],
+            length,
+            middle,
         }
     }
 
@@ -49,7 +82,7 @@ impl Slices {
 
     /// The slice nearest mid-length (where the probe and `x_sep` are reported).
     pub fn middle(&self) -> usize {
-        self.len() - 1
+        self.middle
     }
 }
 
@@ -70,5 +103,16 @@ mod tests {
             let exact = 2.0 * 0.014 / PI;
             assert!((f - exact).abs() < 0.5 / (n * n) as f64 * exact, "n = {n}");
         }
+    }
+
+    #[test]
+    fn node_planes_cover_the_length_between_the_fixed_ends() {
+        // Levels 1..=5 of 0, 2, …, 12 mm (fixed ends at 0 and 12 mm): the
+        // tributary widths are 2 mm each, Σ w = L − the two end half-cells.
+        let zs: Vec<f64> = (1..=5).map(|k| 2e-3 * k as f64).collect();
+        let s = Slices::planes(&zs, 12e-3);
+        assert!(s.width.iter().all(|w| (w - 2e-3).abs() < 1e-15));
+        assert_eq!(s.middle(), 2);
+        assert!(s.shape.iter().all(|&f| f == 1.0));
     }
 }

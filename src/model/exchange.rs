@@ -46,14 +46,22 @@ impl Simulation {
                 "this instance is Co-Simulation: its states move only by fmi2DoStep".into(),
             ));
         }
+        if self.params.model_dim != 2 {
+            // Refused before the (large) 3D basis is built.
+            return Err(parameter(
+                "Model Exchange declares the states of the 2D section's reduced fold; \
+                 model_dim = 3 runs in Co-Simulation only"
+                    .into(),
+            ));
+        }
         let run = self.build()?;
         let n = per_fold();
         for fold in &run.pair.folds {
             if fold.n_coordinates() != n {
                 return Err(parameter(format!(
                     "Model Exchange declares {} states ({n} reduced coordinates a fold) in modelDescription.xml, \
-                     but these parameters give a basis of {} coordinates: keep n_modes, mesh_size, \
-                     profile_file and the polyps at their defaults (or use Co-Simulation)",
+                     but these parameters give a basis of {} coordinates: keep model_dim, n_modes, \
+                     mesh_size, profile_file and the polyps at their defaults (or use Co-Simulation)",
                     STATES.len(),
                     fold.n_coordinates()
                 )));

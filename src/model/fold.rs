@@ -1,9 +1,13 @@
-//! One vocal fold as a 2.5D section: its coronal mesh, the generalized DOFs of
-//! its anterior–posterior model (string: U, V; clamped Ritz: U, V, W, all at
-//! mid-length), the global matrices with the posture's fibre prestress, the
+//! One vocal fold, as a 2.5D section (its coronal mesh and the generalized DOFs
+//! of its anterior–posterior model: string U, V; clamped Ritz U, V, W, all at
+//! mid-length) or as the 3D extruded fold (linear tetrahedra, u, v, w at every
+//! node): its mesh, the global matrices with the posture's fibre prestress, the
 //! fold's dynamics (full-order Newmark on every DOF, or a reduced basis), and
 //! what the glottis needs from it (the medial surface at a slice) and gives it
-//! (forces on the medial nodes). Whatever the dynamics, a state is a vector of
+//! (forces on the medial nodes). The medial points are the section's medial
+//! nodes (2D: every slice sees them, scaled by its shape value) or, in 3D, the
+//! medial nodes of every interior node plane (slice j sees its own plane's).
+//! Whatever the dynamics, a state is a vector of
 //! the fold's coordinates that only this type reads: the pair sees medial
 //! displacements and forces, and contact reaches the fold only through its
 //! medial flexibility (`response`), never through the integrator's state.
@@ -11,14 +15,20 @@
 use super::large_strain::{InPlaneLargeStrain, SettleError, SettleStats, StepOperator};
 use super::reduction::{BasisKind, ReducedBasis};
 use super::tension::{FibreSection, LayerTension};
-use crate::assembly::{tri_matrices, tri_section_matrices, DofMap, FoldMatrices, RegionMaterials};
+use crate::assembly::{
+    tet_matrices, tri_matrices, tri_section_matrices, DofMap, FoldMatrices, RegionMaterials,
+};
 use crate::element::tri3::ZModes;
 use crate::geometry::{LayerProfile, Polyp};
+use crate::glottis::Slices;
 use crate::material::FibreStress;
-use crate::mesh::{fold_section, PolypMeshing, TriMesh, DEFAULT_POLYP_INTERVALS};
-use crate::modal::ApModel;
+use crate::mesh::{
+    fold_section, fold_tets, PolypMeshing, TetMesh, TriMesh, DEFAULT_POLYP_INTERVALS,
+};
+use crate::modal::{z_layers, ApModel, Dim};
 use crate::solver::{dense, ModalNewmark, Newmark, NewmarkError, NewmarkState, Rayleigh};
 use nalgebra::DMatrix;
+use std::ops::Range;
 use std::sync::Arc;
 
 /// Fraction of the thickness at which the probe node sits (near the superior
@@ -43,7 +53,11 @@ pub struct FoldSpec<'a> {
     pub elongation: f64,
     /// Fold length in phonation L [m].
     pub length: f64,
+    /// 2D section (`ap` its anterior–posterior model) or 3D extruded fold.
+    pub dim: Dim,
     pub ap: ApModel,
+    /// 3D: element length along z [m].
+    pub z_size: f64,
     pub damping: Rayleigh,
     /// Fibre stress grows with deformation.
     pub dynamic_tension: bool,
@@ -97,16 +111,29 @@ impl Response {
 
 #[derive(Clone)]
 pub struct Fold {
+    /// The coronal section (3D: the one extruded, without a polyp).
     pub mesh: TriMesh,
+    /// The 3D fold's mesh; None for a 2D section.
+    pub tets: Option<TetMesh>,
     pub dofs: DofMap,
     pub dynamics: FoldDynamics,
-    /// Reference (x, y) of the medial nodes, inferior → superior.
+    /// Reference (x, y) of the medial points, slice by slice (3D) and each
+    /// slice inferior → superior.
     medial_ref: Vec<[f64; 2]>,
+    /// Medial points of one slice, and the offset from one slice's to the
+    /// next's: 0 for a 2D section (every slice has the same points), the
+    /// points per plane in 3D.
+    per_slice: usize,
+    stride: usize,
+    /// z of each interior node level [m] (3D; empty for a section).
+    levels: Vec<f64>,
+    /// Fold length L [m].
+    length: f64,
     /// (U, V) equations of the medial nodes.
     medial_eqs: Vec<[usize; 2]>,
     /// V equations of the medial nodes: where contact acts.
     contact_eqs: Vec<usize>,
-    /// Index (in the medial list) of the probe node.
+    /// Index (in the medial list) of the probe node (3D: in the mid-length plane).
     probe: usize,
     /// The full-order fold's fibre-stress growth (a reduced fold holds its own).
     tension: Option<LayerTension>,
@@ -148,19 +175,46 @@ impl Fold {
                 PolypMeshing::new(&p, spec.profile, l, DEFAULT_POLYP_INTERVALS, attach)
             })
             .transpose()?;
-        let mesh = fold_section(spec.profile, spec.mesh_size, polyp.as_ref())
-            .map_err(|e| e.to_string())?;
-        let per_node = match spec.ap {
-            ApModel::Clamped => 3,
-            ApModel::String => 2,
-            other => return Err(format!("the dynamic fold has no {other:?} section model")),
-        };
-        let dofs = DofMap::new(mesh.nodes.len(), per_node, &mesh.fixed_nodes);
-        let matrices: FoldMatrices = if per_node == 3 {
-            tri_section_matrices(&mesh, &dofs, &spec.materials, &ZModes::clamped(l))
-        } else {
-            // u, v ∝ sin(πz/L): plane strain and string term weighted by ∫ sin² = L/2.
-            tri_matrices(&mesh, &dofs, &spec.materials, l, l / 2.0, true)
+        let (mesh, tets, dofs, matrices) = match spec.dim {
+            Dim::Two => {
+                let mesh = fold_section(spec.profile, spec.mesh_size, polyp.as_ref())
+                    .map_err(|e| e.to_string())?;
+                let per_node = match spec.ap {
+                    ApModel::Clamped => 3,
+                    ApModel::String => 2,
+                    other => {
+                        return Err(format!("the dynamic fold has no {other:?} section model"))
+                    }
+                };
+                let dofs = DofMap::new(mesh.nodes.len(), per_node, &mesh.fixed_nodes);
+                let matrices: FoldMatrices = if per_node == 3 {
+                    tri_section_matrices(&mesh, &dofs, &spec.materials, &ZModes::clamped(l))
+                } else {
+                    // u, v ∝ sin(πz/L): plane strain and string term weighted by ∫ sin² = L/2.
+                    tri_matrices(&mesh, &dofs, &spec.materials, l, l / 2.0, true)
+                };
+                (mesh, None, dofs, matrices)
+            }
+            Dim::Three => {
+                if !(spec.z_size.is_finite() && spec.z_size > 0.0 && spec.z_size <= 0.5 * l) {
+                    return Err(format!(
+                        "z_size = {} m must be > 0 and at most half the fold length ({} m)",
+                        spec.z_size,
+                        0.5 * l
+                    ));
+                }
+                let (section, tets) = fold_tets(
+                    spec.profile,
+                    spec.mesh_size,
+                    l,
+                    z_layers(l, spec.z_size),
+                    polyp.as_ref(),
+                )
+                .map_err(|e| e.to_string())?;
+                let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
+                let matrices = tet_matrices(&tets, &dofs, &spec.materials);
+                (section, Some(tets), dofs, matrices)
+            }
         };
         let prestress = [0, 1, 2].map(|i| spec.fibre[i].stress(spec.elongation));
         let k = matrices.stiffness_with_prestress(&prestress);
@@ -170,20 +224,49 @@ impl Fold {
             dofs.eq(n, c)
                 .ok_or("a medial node is fixed; the mesh is degenerate".to_string())
         };
-        let medial_eqs = mesh
-            .medial_nodes
+        // The medial points: the section's medial nodes, or those of every
+        // interior node plane of the 3D fold (the end planes are fixed).
+        let (medial_nodes, coords, levels): (Vec<usize>, Vec<[f64; 2]>, Vec<f64>) = match &tets {
+            None => (
+                mesh.medial_nodes.clone(),
+                mesh.medial_nodes.iter().map(|&n| mesh.nodes[n]).collect(),
+                Vec::new(),
+            ),
+            Some(t) => {
+                let inner = 1..t.levels - 1;
+                let nodes: Vec<usize> = t.medial[inner.clone()].iter().flatten().copied().collect();
+                let coords = nodes
+                    .iter()
+                    .map(|&n| [t.nodes[n][0], t.nodes[n][1]])
+                    .collect();
+                (nodes, coords, t.zs[inner].to_vec())
+            }
+        };
+        let medial_eqs = medial_nodes
             .iter()
             .map(|&n| Ok([free(n, 0)?, free(n, 1)?]))
             .collect::<Result<Vec<_>, String>>()?;
-        let medial_ref: Vec<[f64; 2]> = mesh.medial_nodes.iter().map(|&n| mesh.nodes[n]).collect();
+        let medial_ref = coords;
+        let (per_slice, stride) = match &tets {
+            None => (medial_ref.len(), 0),
+            Some(_) => {
+                let m = medial_ref.len() / levels.len();
+                (m, m)
+            }
+        };
         let x_probe = PROBE_X_FRACTION * spec.profile.thickness;
-        let probe = (0..medial_ref.len())
+        let probe_in_slice = (0..per_slice)
             .min_by(|&a, &b| {
                 (medial_ref[a][0] - x_probe)
                     .abs()
                     .total_cmp(&(medial_ref[b][0] - x_probe).abs())
             })
             .ok_or("the mesh has no medial surface")?;
+        let probe = if levels.is_empty() {
+            probe_in_slice
+        } else {
+            Slices::planes(&levels, l).middle() * stride + probe_in_slice
+        };
         let section = FibreSection {
             laws: spec.fibre,
             eps0: spec.elongation,
@@ -195,6 +278,13 @@ impl Fold {
             if let Some(a) = layer_area.get_mut(layer as usize) {
                 *a += 0.5 * mesh.twice_area(t);
             }
+        }
+        if spec.large_strain.is_some() && tets.is_some() {
+            return Err(
+                "large_deformation = true needs the 2D section (model_dim = 2): the 3D fold \
+                 is linear"
+                    .into(),
+            );
         }
         if spec.large_strain.is_some() && spec.reduced_modes.is_some() {
             // The one check of this combination (FMU, CLI and Model Exchange all
@@ -249,9 +339,35 @@ impl Fold {
             },
             large_strain,
             mesh,
+            tets,
             dofs,
             dynamics,
+            per_slice,
+            stride,
+            levels,
+            length: l,
         })
+    }
+
+    /// The glottis's slices over this fold: `n_slices` sine-shaped slices for a
+    /// section (`Slices::sine`), the interior node planes for a 3D fold (each
+    /// moves with its own nodes; `n_slices` is not used).
+    pub fn slices(&self, n_slices: usize) -> Slices {
+        if self.levels.is_empty() {
+            Slices::sine(self.length, n_slices)
+        } else {
+            Slices::planes(&self.levels, self.length)
+        }
+    }
+
+    /// The medial points slice `j` sees (indices into `medial_rest`).
+    pub fn slice_points(&self, j: usize) -> Range<usize> {
+        j * self.stride..j * self.stride + self.per_slice
+    }
+
+    /// Whether the fold is the 3D one.
+    pub fn is_3d(&self) -> bool {
+        self.tets.is_some()
     }
 
     /// Free FE DOFs of the section.
@@ -441,20 +557,22 @@ impl Fold {
         (umax, eq)
     }
 
-    /// Reference positions of the medial nodes, inferior → superior [m].
+    /// Reference positions of the medial points, slice by slice (3D) and
+    /// inferior → superior in each [m].
     pub fn medial_rest(&self) -> &[[f64; 2]] {
         &self.medial_ref
     }
 
-    /// Positions of the medial nodes in the slice of shape value `s`, the fold
+    /// Positions of the medial points of slice `j` (shape value `s`), the fold
     /// moved by `y_shift` toward (−) or away from (+) the midline [m]; `d` is
     /// from `medial_displacements`.
-    pub fn medial_at(&self, d: &[f64], s: f64, y_shift: f64, out: &mut Vec<[f64; 2]>) {
+    pub fn medial_at(&self, d: &[f64], j: usize, s: f64, y_shift: f64, out: &mut Vec<[f64; 2]>) {
+        let r = self.slice_points(j);
         out.clear();
         out.extend(
-            self.medial_ref
+            self.medial_ref[r.clone()]
                 .iter()
-                .zip(d.chunks_exact(2))
+                .zip(d[2 * r.start..2 * r.end].chunks_exact(2))
                 .map(|(p, u)| [p[0] + s * u[0], p[1] + y_shift + s * u[1]]),
         );
     }
@@ -567,11 +685,17 @@ impl Fold {
     /// Equation `eq` in words: "u_y of node 24 at (x, y) = (…, …) m".
     pub fn describe_equation(&self, eq: usize) -> String {
         let (node, comp) = self.dofs.dof_of(eq);
-        let [x, y] = self.mesh.nodes[node];
-        format!(
-            "u_{} of node {node} at (x, y) = ({x:.3e}, {y:.3e}) m",
-            ["x", "y", "z"][comp]
-        )
+        let c = ["x", "y", "z"][comp];
+        match &self.tets {
+            None => {
+                let [x, y] = self.mesh.nodes[node];
+                format!("u_{c} of node {node} at (x, y) = ({x:.3e}, {y:.3e}) m")
+            }
+            Some(t) => {
+                let [x, y, z] = t.nodes[node];
+                format!("u_{c} of node {node} at (x, y, z) = ({x:.3e}, {y:.3e}, {z:.3e}) m")
+            }
+        }
     }
 
     /// Adds Cᵀ F to a generalized force vector (Ψ_cᵀ F for a reduced fold).

@@ -162,6 +162,9 @@ pub struct VocalFoldPair {
     forces: [Vec<f64>; 2],
     /// Contact coordinates of each fold and their sum Δ = v_L + v_R.
     coords: [Vec<f64>; 2],
+    /// The contact pairs of the mid-length slice and its shape value (what
+    /// `n_contact` counts).
+    mid_contact: (std::ops::Range<usize>, f64),
     delta: Vec<f64>,
     /// (G_L + G_R) for the Δt it was summed for (the responses are cached per Δt).
     summed_flexibility: Option<(f64, DMatrix<f64>)>,
@@ -223,7 +226,9 @@ impl VocalFoldPair {
                 fibre: [0, 1, 2].map(|l| p.fibre_stress(side, l)),
                 elongation: p.elongation,
                 length,
+                dim: p.dim(),
                 ap: p.ap(),
+                z_size: p.z_size,
                 damping,
                 dynamic_tension: p.dynamic_tension,
                 reduced_modes: match p.reduction {
@@ -262,31 +267,60 @@ impl VocalFoldPair {
             .fold(f64::INFINITY, f64::min);
         let y_shift = 0.5 * (p.rest_gap - min_gap);
         let n = rest.len();
-        let tributary: Vec<f64> = (0..n)
-            .map(|k| {
-                let lo = if k > 0 {
+        let slices = folds[LEFT].slices(p.n_slices as usize);
+        let n_slices = slices.len();
+        // Each medial point's tributary x-length within its slice.
+        let mut tributary = vec![0.0; n];
+        for j in 0..if folds[LEFT].is_3d() { n_slices } else { 1 } {
+            let r = folds[LEFT].slice_points(j);
+            for k in r.clone() {
+                let lo = if k > r.start {
                     rest[k][0] - rest[k - 1][0]
                 } else {
                     0.0
                 };
-                let hi = if k + 1 < n {
+                let hi = if k + 1 < r.end {
                     rest[k + 1][0] - rest[k][0]
                 } else {
                     0.0
                 };
-                0.5 * (lo + hi)
-            })
-            .collect();
-        let slices = Slices::sine(length, p.n_slices as usize);
-        let n_slices = slices.len();
-        let contact = ContactLaw {
-            stiffness: p.contact_stiffness,
-            rest_gap: pair_gap.iter().map(|g| g + 2.0 * y_shift).collect(),
-            tributary,
-            widths: slices.width.clone(),
-            shapes: slices.shape.clone(),
+                tributary[k] = 0.5 * (lo + hi);
+            }
+        }
+        let rest_gap = pair_gap.iter().map(|g| g + 2.0 * y_shift).collect();
+        let contact = if folds[LEFT].is_3d() {
+            // Each point is its own plane's: its area is a_k × the plane's width,
+            // and its gap moves with its own displacement (shape 1).
+            for j in 0..n_slices {
+                for k in folds[LEFT].slice_points(j) {
+                    tributary[k] *= slices.width[j];
+                }
+            }
+            ContactLaw {
+                stiffness: p.contact_stiffness,
+                rest_gap,
+                tributary,
+                widths: vec![1.0],
+                shapes: vec![1.0],
+            }
+        } else {
+            ContactLaw {
+                stiffness: p.contact_stiffness,
+                rest_gap,
+                tributary,
+                widths: slices.width.clone(),
+                shapes: slices.shape.clone(),
+            }
         };
         let forces = [0, 1].map(|i| vec![0.0; folds[i].n_coordinates()]);
+        let mid_contact = {
+            let mid = slices.middle();
+            if folds[LEFT].is_3d() {
+                (folds[LEFT].slice_points(mid), 1.0)
+            } else {
+                (0..n, slices.shape[mid])
+            }
+        };
         Ok(Self {
             flow: FlowParams {
                 rho: p.rho_air,
@@ -311,6 +345,7 @@ impl VocalFoldPair {
             medial_forces: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
             forces,
             coords: [vec![0.0; n], vec![0.0; n]],
+            mid_contact,
             delta: vec![0.0; n],
             summed_flexibility: None,
             shared,
@@ -346,6 +381,7 @@ impl VocalFoldPair {
             for side in [LEFT, RIGHT] {
                 self.folds[side].medial_at(
                     &self.medial[side],
+                    j,
                     sj,
                     self.y_shift,
                     &mut self.surfaces[side][j],
@@ -391,11 +427,12 @@ impl VocalFoldPair {
                 // The segment midpoints run along the surface: each search starts
                 // where the last one ended.
                 let mut hint = 0;
+                let r = fold.slice_points(j);
                 fold.add_pressure_forces(
                     &self.surfaces[side][j],
                     |x| sj.pressure_near(x, &mut hint),
                     self.slices.width[j] * self.slices.shape[j],
-                    fm,
+                    &mut fm[2 * r.start..2 * r.end],
                 );
             }
             fold.generalized_forces(&s.folds[side].u, fm, &mut self.forces[side]);
@@ -804,8 +841,8 @@ impl VocalFoldPair {
         self.flow(s, inputs);
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
         let sol = &self.glottal;
-        let mid = self.slices.shape[self.slices.middle()];
-        let n_contact = (0..self.contact.n())
+        let (mid_pairs, mid) = self.mid_contact.clone();
+        let n_contact = mid_pairs
             .filter(|&k| self.contact.rest_gap[k] + mid * self.delta[k] < 0.0)
             .count();
         Outputs {

@@ -6,7 +6,7 @@
 use crate::assembly::RegionMaterials;
 use crate::geometry::Polyp;
 use crate::material::{ActiveStress, FibreLaw, FibreStress, TransverselyIsotropic};
-use crate::modal::ApModel;
+use crate::modal::{ApModel, Dim};
 use crate::model_description::{find, vr, Causality, VarType, VARIABLES};
 use crate::variable_store::Value;
 
@@ -65,6 +65,10 @@ pub struct Parameters {
     pub reduction: i32,
     /// Lowest modes kept by the reduced fold.
     pub n_modes: i32,
+    /// 2: the 2.5D section; 3: the 3D extruded fold.
+    pub model_dim: i32,
+    /// 3D element length along z [m].
+    pub z_size: f64,
     /// Couple through pressure waves instead of pressures.
     pub wave_ports: bool,
     /// Areas of the tube sections that meet the glottis below and above [m²].
@@ -182,6 +186,8 @@ impl Default for Parameters {
             max_internal_steps: 0,
             reduction: 0,
             n_modes: 0,
+            model_dim: 0,
+            z_size: 0.0,
             wave_ports: false,
             a_sub: 0.0,
             a_supra: 0.0,
@@ -273,6 +279,7 @@ impl Parameters {
             vr::A_SUPRA => &mut self.a_supra,
             vr::C_AIR => &mut self.c_air,
             vr::STRAIN_STIFFENING => &mut self.strain_stiffening,
+            vr::Z_SIZE => &mut self.z_size,
             _ => {
                 if let Some((i, k)) = table_position(&LAYER_VRS, r) {
                     let m = &mut self.layers[i];
@@ -364,6 +371,7 @@ impl Parameters {
             vr::MAX_INTERNAL_STEPS => self.max_internal_steps = value,
             vr::REDUCTION => self.reduction = value,
             vr::N_MODES => self.n_modes = value,
+            vr::MODEL_DIM => self.model_dim = value,
             vr::N_SLICES => {
                 if value % 2 != 0 {
                     return Err(ParamError(format!(
@@ -387,6 +395,7 @@ impl Parameters {
             vr::MAX_INTERNAL_STEPS => Some(self.max_internal_steps),
             vr::REDUCTION => Some(self.reduction),
             vr::N_MODES => Some(self.n_modes),
+            vr::MODEL_DIM => Some(self.model_dim),
             vr::N_SLICES => Some(self.n_slices),
             _ => None,
         }
@@ -414,6 +423,15 @@ impl Parameters {
             ApModel::String
         } else {
             ApModel::Clamped
+        }
+    }
+
+    /// The 2D section or the 3D fold.
+    pub fn dim(&self) -> Dim {
+        if self.model_dim == 3 {
+            Dim::Three
+        } else {
+            Dim::Two
         }
     }
 

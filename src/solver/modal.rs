@@ -133,7 +133,9 @@ pub fn dense_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, 
 
 /// Backward error below which a Ritz pair counts as converged.
 const TOLERANCE: f64 = 1e-12;
-/// Largest Krylov space tried.
+/// Largest Krylov space tried, or three times the modes asked if larger (a
+/// reduced 3D basis of 400 modes needs more than 800: the 3D fold's spectrum
+/// is dense, its 160th mode at 580 Hz).
 const MAX_KRYLOV: usize = 800;
 
 /// Lowest `count` modes above the shift σ [rad²/s²] (σ < 0 when K is singular)
@@ -236,7 +238,7 @@ fn lanczos_grow(
     shift: f64,
 ) -> Result<Modes, ModalError> {
     let n = k.n();
-    let limit = n.min(MAX_KRYLOV);
+    let limit = n.min(MAX_KRYLOV.max(3 * count));
     let m_times = |x: &[f64]| {
         let mut y = vec![0.0; n];
         m.mul_add(x, 1.0, &mut y);

@@ -62,3 +62,25 @@ def status_of(call):
     with pytest.raises(FMICallException) as e:
         call()
     return e.value.status
+
+
+def continued_from_serialized(a, b, outs, start, count, h=1e-3):
+    """Steps instance `a` to `start` × h, serializes its state, steps it `count` more
+    times; restores the bytes into the fresh instance `b` (initialized with the same
+    parameters) and steps it the same. Returns both lists of `outs` values, and frees
+    both instances."""
+    for k in range(start):
+        a.doStep(k * h, h)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    ref = []
+    for k in range(start, start + count):
+        a.doStep(k * h, h)
+        ref.append(a.getReal(outs))
+    b.setFMUstate(b.deSerializeFMUstate(blob))
+    got = []
+    for k in range(start, start + count):
+        b.doStep(k * h, h)
+        got.append(b.getReal(outs))
+    a.freeInstance()
+    b.freeInstance()
+    return ref, got

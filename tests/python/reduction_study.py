@@ -36,9 +36,10 @@ def meets(err, floor, key):
     return abs(err) <= max(TOLERANCE[key], abs(floor))
 
 
-def bench(settings):
-    path = os.path.join(OUT, 'bench_tmp.json')
-    args = [EXE, 'bench', '--duration', '0.1', '--out', path]
+def bench(settings, duration=0.1, out_dir=OUT):
+    """`vocalfold bench` of one case: its JSON report."""
+    path = os.path.join(out_dir, 'bench_tmp.json')
+    args = [EXE, 'bench', '--duration', str(duration), '--out', path]
     for k, v in settings.items():
         args += ['--set', f'{k}={v}']
     subprocess.run(args, check=True, capture_output=True)

@@ -24,7 +24,8 @@ sys.path.insert(0, os.path.dirname(__file__))
 from analysis import source_metrics  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
-EXE = os.path.join(ROOT, 'target', 'release', 'vocalfold')
+# VOCALFOLD_EXE: another build (a copy, so that long studies survive a rebuild).
+EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'vocalfold'))
 OUT = os.path.join(ROOT, 'results', 'source')
 
 # One sweep per calibrated default: parameter and its values (the default among them).

@@ -50,20 +50,6 @@ def test_reduced_state_serializes_and_continues_bit_identically(fmu_path, tmp_pa
     a.setInteger([vr['reduction'], vr['n_modes']], [1, 20])
     a.setReal([vr['p_sub']], [800.0])
     a.exitInitializationMode()
-    for k in range(20):
-        a.doStep(k * 1e-3, 1e-3)
-    blob = a.serializeFMUstate(a.getFMUstate())
-    outs = [vr['Q'], vr['right.probe_uy']]
-    ref = []
-    for k in range(20, 30):
-        a.doStep(k * 1e-3, 1e-3)
-        ref.append(a.getReal(outs))
     b, _ = fmu_slaves.started(unpacked)
-    b.setFMUstate(b.deSerializeFMUstate(blob))
-    got = []
-    for k in range(20, 30):
-        b.doStep(k * 1e-3, 1e-3)
-        got.append(b.getReal(outs))
+    ref, got = fmu_slaves.continued_from_serialized(a, b, [vr['Q'], vr['right.probe_uy']], 20, 10)
     assert got == ref
-    a.freeInstance()
-    b.freeInstance()
