@@ -8,15 +8,17 @@
 //! - the basis contains K⁻¹ Cᵀ, so its static flexibility of every medial
 //!   contact DOF equals K's own (the full-order factor);
 //! - the pressure loads of the node planes integrate the pressure: at rest, with
-//!   the glottis held open and no flow (p_sub = p_supra), a uniform pressure p on
-//!   both sides loads each fold with Σ f_y = p × the wetted area (the medial
-//!   surface's y-projection Σ_j w_j × its x-extent is 0 for a closed outline, so
-//!   the check is the x-projection: Σ f_x = −p Σ_j w_j (y_sup − y_inf)).
+//!   the glottis held open and no flow (p_sub = p_supra), a uniform pressure p
+//!   loads each plane's medial nodes with p w_j ∫ n ds, the plane's width times
+//!   the outline's end-to-end vector turned inward, plane by plane (planes of
+//!   different widths, refined over a polyp);
+//! - a 3D mesh too big for memory is refused before it is built.
 
 mod common;
 
-use vocalfold::model::{Inputs, Simulation, VocalFoldPair};
+use vocalfold::model::{Inputs, PairState, Simulation, VocalFoldPair};
 use vocalfold::model_description::vr;
+use vocalfold::solver::NewmarkState;
 
 /// A coarse 3D fold (dense eigen-solver path, every mode affordable).
 const COARSE_MESH: f64 = 1.2e-3;
@@ -72,48 +74,77 @@ fn the_reduced_3d_static_flexibility_of_the_medial_surface_is_exact() {
 #[test]
 fn the_node_planes_pressure_loads_integrate_the_pressure() {
     // A wide rest gap (no contact) and p_sub = p_supra = p: no flow, the
-    // pressure p everywhere in the channel.
+    // pressure p everywhere in the channel. A polyp on the left fold refines the
+    // planes over its footprint, so their widths differ and a load sent to the
+    // wrong plane would show.
     let p = 500.0;
     let mut sim = sim_3d(0, 1);
     sim.set_real(vr::REST_GAP, 1e-3).unwrap();
+    sim.set_boolean(vr::LEFT_POLYP, true).unwrap();
     let mut pair = VocalFoldPair::new(&sim.params, None).unwrap();
-    let s = pair.initial_state(&Inputs::pressures(p, p), 0.0).unwrap();
-    let u0 = vec![0.0; s.folds[0].u.len()];
-    let rest = vocalfold::model::PairState {
+    let w = pair.slices.width.clone();
+    assert!(
+        w.iter().any(|x| (x - w[0]).abs() > 1e-6 * w[0]),
+        "the planes should have different widths: {w:?}"
+    );
+    // Each fold its own DOFs (the left one carries the polyp's nodes).
+    let rest = PairState {
         time: 0.0,
-        folds: [0, 1].map(|_| vocalfold::solver::NewmarkState {
-            u: u0.clone(),
-            v: u0.clone(),
-            a: u0.clone(),
+        folds: [0, 1].map(|side| {
+            let zero = vec![0.0; pair.folds[side].n_dofs()];
+            NewmarkState {
+                u: zero.clone(),
+                v: zero.clone(),
+                a: zero,
+            }
         }),
     };
     let forces = pair.forces_at(&rest, &Inputs::pressures(p, p)).clone();
     let fold = &pair.folds[0];
     let eqs = fold.medial_equations();
-    let (mut fx, mut fy) = (0.0, 0.0);
-    for e in eqs.chunks_exact(2) {
-        fx += forces[0][e[0]];
-        fy += forces[0][e[1]];
-    }
-    // Independent: the medial outline of each plane, inferior (first) to
-    // superior (last) point, times the plane's width.
     let pts = fold.medial_rest();
-    let mut expect_x = 0.0;
-    let mut expect_y = 0.0;
-    for j in 0..pair.slices.len() {
+    for (j, &wj) in w.iter().enumerate() {
+        // Independent: the plane's medial outline from its inferior (first) to
+        // its superior (last) point, times the plane's width: the integral of
+        // p along the inward normal (−dy, dx).
         let r = fold.slice_points(j);
         let (a, b) = (pts[r.start], pts[r.end - 1]);
-        // Inward normal (−dy, dx) per unit length, integrated along the surface.
-        expect_x += -p * pair.slices.width[j] * (b[1] - a[1]);
-        expect_y += p * pair.slices.width[j] * (b[0] - a[0]);
+        let expect = [-p * wj * (b[1] - a[1]), p * wj * (b[0] - a[0])];
+        let mut got = [0.0; 2];
+        for k in r {
+            got[0] += forces[0][eqs[2 * k]];
+            got[1] += forces[0][eqs[2 * k + 1]];
+        }
+        assert!(expect[1] > 0.0);
+        for c in 0..2 {
+            assert!(
+                (got[c] - expect[c]).abs() <= 1e-12 * expect[1],
+                "plane {j}, component {c}: {} vs {}",
+                got[c],
+                expect[c]
+            );
+        }
     }
-    assert!(expect_y > 0.0);
-    assert!(
-        (fy - expect_y).abs() <= 1e-12 * expect_y,
-        "{fy} vs {expect_y}"
-    );
-    assert!(
-        (fx - expect_x).abs() <= 1e-12 * expect_y,
-        "{fx} vs {expect_x}"
-    );
+}
+
+#[test]
+fn a_3d_fold_too_big_for_memory_is_refused_before_it_is_built() {
+    // 0.1 mm × 0.1 mm: about 270,000 nodes; its factor would need tens of GiB.
+    let mut sim = sim_3d(0, 1);
+    sim.set_real(vr::MESH_SIZE, 1e-4).unwrap();
+    sim.set_real(vr::Z_SIZE, 1e-4).unwrap();
+    let e = sim.initialize().unwrap_err().to_string();
+    assert!(e.contains("DOFs") || e.contains("nodes"), "{e}");
+}
+
+#[test]
+fn polyps_on_both_3d_folds_must_share_their_planes() {
+    // The planes are refined over each polyp's footprint: polyps at different c
+    // would put left node k and right node k at different z.
+    let mut sim = sim_3d(1, 10);
+    sim.set_boolean(vr::LEFT_POLYP, true).unwrap();
+    sim.set_boolean(vr::RIGHT_POLYP, true).unwrap();
+    sim.set_real(vr::RIGHT_POLYP_C_LOWER, 2e-3).unwrap();
+    let e = sim.initialize().unwrap_err().to_string();
+    assert!(e.contains("share A and c"), "{e}");
 }

@@ -18,7 +18,7 @@ use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 /// to 1.4 %): the √ at the rim limits the rate to about n^-1.5.
 pub const DEFAULT_POLYP_INTERVALS: usize = 16;
 
-/// Most nodes of a 3D fold with a polyp (checked before it is built).
+/// Most nodes of a 3D fold (checked before it is extruded).
 pub const MAX_NODES_3D: usize = 1_000_000;
 
 /// A polyp to mesh, and how finely.
@@ -120,6 +120,13 @@ pub fn fold_tets(
 ) -> Result<(TriMesh, TetMesh), MeshError> {
     let Some(pm) = polyp else {
         let section = mesh_section(profile, h)?;
+        let nodes = section.nodes.len() * (z_layers + 1);
+        if nodes > MAX_NODES_3D {
+            return Err(MeshError(format!(
+                "the 3D fold would have {nodes} nodes, more than {MAX_NODES_3D}; use a larger \
+                 mesh size or element length along z"
+            )));
+        }
         let tets = extrude(&section, length, z_layers);
         return Ok((section, tets));
     };

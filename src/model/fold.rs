@@ -35,6 +35,15 @@ use std::sync::Arc;
 /// edge of the medial surface, as the thesis's Fig. 3.8 probe).
 pub const PROBE_X_FRACTION: f64 = 0.9;
 
+/// Most DOFs of a 3D fold in time: its Newmark factor grows as about n^1.3
+/// (nnz(L) 29 M at 41,000 DOFs, README Modal analysis), so 300,000 DOFs need a few
+/// GiB; a finer 3D mesh is refused rather than let it exhaust the host's memory.
+pub const MAX_DOFS_3D_IN_TIME: usize = 300_000;
+
+/// Most entries of a 3D fold's dense medial responses (n DOFs × 2 per medial
+/// point, 8 bytes each: 10⁸ are 800 MB).
+pub const MAX_DENSE_ENTRIES_3D: usize = 100_000_000;
+
 /// What a fold is built from.
 #[derive(Debug, Clone)]
 pub struct FoldSpec<'a> {
@@ -175,6 +184,13 @@ impl Fold {
                 PolypMeshing::new(&p, spec.profile, l, DEFAULT_POLYP_INTERVALS, attach)
             })
             .transpose()?;
+        if spec.large_strain.is_some() && spec.dim == Dim::Three {
+            return Err(
+                "large_deformation = true needs the 2D section (model_dim = 2): the 3D fold \
+                 is linear"
+                    .into(),
+            );
+        }
         let (mesh, tets, dofs, matrices) = match spec.dim {
             Dim::Two => {
                 let mesh = fold_section(spec.profile, spec.mesh_size, polyp.as_ref())
@@ -211,6 +227,14 @@ impl Fold {
                     polyp.as_ref(),
                 )
                 .map_err(|e| e.to_string())?;
+                if 3 * tets.nodes.len() > MAX_DOFS_3D_IN_TIME {
+                    return Err(format!(
+                        "the 3D fold would have about {} DOFs, more than the {MAX_DOFS_3D_IN_TIME} \
+                         a time-domain fold may have (its factor would need many GiB); use a \
+                         larger mesh_size or z_size",
+                        3 * tets.nodes.len()
+                    ));
+                }
                 let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
                 let matrices = tet_matrices(&tets, &dofs, &spec.materials);
                 (section, Some(tets), dofs, matrices)
@@ -246,6 +270,19 @@ impl Fold {
             .iter()
             .map(|&n| Ok([free(n, 0)?, free(n, 1)?]))
             .collect::<Result<Vec<_>, String>>()?;
+        // Contact keeps K̂⁻¹Cᵀ dense (n × one column per medial point) and a reduced
+        // basis one static vector per medial DOF: bounded, as the basis is.
+        let dense = dofs.n_free().saturating_mul(2 * medial_eqs.len());
+        if tets.is_some() && dense > MAX_DENSE_ENTRIES_3D {
+            return Err(format!(
+                "the 3D fold's {} DOFs × {} medial DOFs ({} M entries) exceed the {} M its dense \
+                 contact responses and static vectors may take; use a larger mesh_size or z_size",
+                dofs.n_free(),
+                2 * medial_eqs.len(),
+                dense / 1_000_000,
+                MAX_DENSE_ENTRIES_3D / 1_000_000
+            ));
+        }
         let medial_ref = coords;
         let (per_slice, stride) = match &tets {
             None => (medial_ref.len(), 0),
@@ -278,13 +315,6 @@ impl Fold {
             if let Some(a) = layer_area.get_mut(layer as usize) {
                 *a += 0.5 * mesh.twice_area(t);
             }
-        }
-        if spec.large_strain.is_some() && tets.is_some() {
-            return Err(
-                "large_deformation = true needs the 2D section (model_dim = 2): the 3D fold \
-                 is linear"
-                    .into(),
-            );
         }
         if spec.large_strain.is_some() && spec.reduced_modes.is_some() {
             // The one check of this combination (FMU, CLI and Model Exchange all
@@ -363,6 +393,11 @@ impl Fold {
     /// The medial points slice `j` sees (indices into `medial_rest`).
     pub fn slice_points(&self, j: usize) -> Range<usize> {
         j * self.stride..j * self.stride + self.per_slice
+    }
+
+    /// z of the interior node planes [m] (empty for a 2D section).
+    pub fn levels(&self) -> &[f64] {
+        &self.levels
     }
 
     /// Whether the fold is the 3D one.

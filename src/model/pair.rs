@@ -216,6 +216,16 @@ impl VocalFoldPair {
                 ));
             }
         }
+        if let (Some(a), Some(b), 3) = (p.polyp_of(LEFT), p.polyp_of(RIGHT), p.model_dim) {
+            // The 3D folds' node planes are refined over each polyp's footprint.
+            if (a.a, a.shift) != (b.a, b.shift) {
+                return Err(ModelError::Parameter(
+                    "with model_dim = 3, polyps on both folds must also share A and c (their \
+                     node planes face each other)"
+                        .into(),
+                ));
+            }
+        }
         let meshing_polyp = p.polyp_of(LEFT).or(p.polyp_of(RIGHT));
         let build = |side: usize| {
             Fold::build(&FoldSpec {
@@ -251,7 +261,10 @@ impl VocalFoldPair {
         // gap between them is the sum of their half-gaps.
         let rest = folds[LEFT].medial_rest();
         let other = folds[RIGHT].medial_rest();
-        if other.len() != rest.len() || rest.iter().zip(other).any(|(a, b)| a[0] != b[0]) {
+        if other.len() != rest.len()
+            || rest.iter().zip(other).any(|(a, b)| a[0] != b[0])
+            || folds[LEFT].levels() != folds[RIGHT].levels()
+        {
             return Err(ModelError::Parameter(
                 "the two folds' medial surfaces do not face node for node (polyps on both folds \
                  must share B and x_offset)"

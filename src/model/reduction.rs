@@ -20,6 +20,11 @@ use nalgebra::{DMatrix, SymmetricEigen};
 /// dependence (a static response already in the span): its direction is dropped.
 const DEPENDENCE: f64 = 1e-10;
 
+/// Most entries of the dense basis Ψ (n × N, 8 bytes each; its build holds a few
+/// matrices of that size): 10⁸ is 800 MB. A larger basis (a fine 3D fold with
+/// one static vector per medial DOF) is refused rather than exhaust memory.
+const MAX_BASIS_ENTRIES: usize = 100_000_000;
+
 #[derive(Debug, Clone)]
 pub struct ReducedBasis {
     /// Ψ (n × N): M-orthonormal, Ψᵀ K Ψ = diag(λ), λ ascending.
@@ -64,6 +69,15 @@ impl ReducedBasis {
         kind: BasisKind,
     ) -> Result<Self, String> {
         let n = integrator.n();
+        let width = n_modes.min(n) + medial_eqs.len();
+        if n.saturating_mul(width) > MAX_BASIS_ENTRIES {
+            return Err(format!(
+                "reduced fold: the basis would be {n} × {width} ({} M entries), more than \
+                 {} M; use fewer n_modes or a coarser mesh",
+                n * width / 1_000_000,
+                MAX_BASIS_ENTRIES / 1_000_000
+            ));
+        }
         let phi = match kind {
             BasisKind::Augmented => {
                 let count = n_modes.min(n);

@@ -137,6 +137,12 @@ const TOLERANCE: f64 = 1e-12;
 /// reduced 3D basis of 400 modes needs more than 800: the 3D fold's spectrum
 /// is dense, its 160th mode at 580 Hz).
 const MAX_KRYLOV: usize = 800;
+/// Most entries of the Krylov basis (the vectors q and M q are kept, 8 bytes
+/// each: 5·10⁷ are 800 MB together): the space is cut there on a big fold.
+const MAX_KRYLOV_ENTRIES: usize = 50_000_000;
+/// And never beyond this many vectors (each convergence check is a dense
+/// eigenproblem of the space's size).
+const MAX_KRYLOV_ABSOLUTE: usize = 3_000;
 
 /// Lowest `count` modes above the shift σ [rad²/s²] (σ < 0 when K is singular)
 /// by shift-invert Lanczos.
@@ -238,7 +244,10 @@ fn lanczos_grow(
     shift: f64,
 ) -> Result<Modes, ModalError> {
     let n = k.n();
-    let limit = n.min(MAX_KRYLOV.max(3 * count));
+    let limit = n
+        .min(MAX_KRYLOV.max(3 * count))
+        .min(MAX_KRYLOV_ENTRIES / n.max(1))
+        .clamp(1, MAX_KRYLOV_ABSOLUTE);
     let m_times = |x: &[f64]| {
         let mut y = vec![0.0; n];
         m.mul_add(x, 1.0, &mut y);
@@ -284,7 +293,15 @@ fn lanczos_grow(
         let b = dot(&w, &mw).max(0.0).sqrt();
         let invariant = b <= 1e-14 * a.abs();
         let size = alpha.len();
-        if size >= count && (size % check_every(count) == 0 || invariant || size == limit) {
+        // Beyond the old limit the checks thin out geometrically (every size/8
+        // steps), so that their O(size³) stays a fraction of the whole; below
+        // it they are as before (the same Krylov sizes, the same modes).
+        let every = if size > MAX_KRYLOV {
+            check_every(count).max(size / 8)
+        } else {
+            check_every(count)
+        };
+        if size >= count && (size % every == 0 || invariant || size == limit) {
             if !invariant {
                 beta.push(b);
             }

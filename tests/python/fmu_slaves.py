@@ -84,3 +84,13 @@ def continued_from_serialized(a, b, outs, start, count, h=1e-3):
     a.freeInstance()
     b.freeInstance()
     return ref, got
+
+
+def collect_log():
+    """(messages, logger): a logger callback for fmpy that keeps every message as
+    (status, category, text)."""
+    messages = []
+
+    def logger(env, instance, status, category, message):
+        messages.append((status, (category or b'').decode(), (message or b'').decode()))
+    return messages, logger

@@ -34,6 +34,14 @@ def test_the_3d_fold_co_simulates_through_fmpy_as_the_cli_runs_it(run_3d, cli_pa
     assert len(cli) == len(run_3d)
     for name in run_3d.dtype.names:
         np.testing.assert_array_equal(cli[name], run_3d[name].astype(np.float64), err_msg=name)
+    # And it is the 3D fold: the 2D section with the same settings runs otherwise.
+    flat = tmp_path / 'cli2d.csv'
+    args_2d = [a.replace('model_dim=3', 'model_dim=2') for a in args]
+    args_2d[args_2d.index(str(out))] = str(flat)
+    args_2d[args_2d.index('0.2')] = '0.01'
+    subprocess.run(args_2d, check=True)
+    section = np.genfromtxt(flat, delimiter=',', names=True, deletechars='')
+    assert not np.allclose(section['Q'][1:], cli['Q'][1:len(section)], rtol=0.01)
 
 
 def test_the_3d_fold_phonates(run_3d):
@@ -65,25 +73,22 @@ def test_a_3d_state_restored_into_a_fresh_instance_continues_bit_identically(fmu
     assert got == ref
 
 
-def test_large_deformation_with_the_3d_fold_is_refused(fmu_path, tmp_path):
-    # The coronal-plane large-strain law is the 2D section's.
-    unpacked = fmu_slaves.unpack('VocalFold', tmp_path)
-    status = fmu_slaves.refused_at_initialization(
-        unpacked, booleans={'large_deformation': True}, integers={'model_dim': 3})
-    assert status >= 3  # fmi2Error
-
-
-def test_model_exchange_refuses_the_3d_fold(fmu_path, tmp_path):
-    # Model Exchange declares the 2D reduced fold's states; the 3D basis is larger.
-    from fmpy.fmi2 import FMU2Model
-    d, md = fmu_slaves.unpack('VocalFold', tmp_path)
-    m = FMU2Model(guid=md.guid, unzipDirectory=d, modelIdentifier=md.modelExchange.modelIdentifier,
-                  instanceName='me3d')
-    m.instantiate()
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m.setupExperiment(startTime=0.0)
-    m.enterInitializationMode()
-    m.setInteger([vr['model_dim']], [3])
+def refusal_messages(fmu_path, fmi_type, start_values):
+    """The error messages of a run that must be refused at initialization."""
+    messages, logger = fmu_slaves.collect_log()
     with pytest.raises(fmpy.fmi1.FMICallException):
-        m.exitInitializationMode()
-    m.freeInstance()
+        fmpy.simulate_fmu(fmu_path, fmi_type=fmi_type, stop_time=0.01, start_values=start_values,
+                          logger=logger)
+    return [m for status, _, m in messages if status >= 3]
+
+
+def test_large_deformation_with_the_3d_fold_is_refused(fmu_path):
+    # The coronal-plane large-strain law is the 2D section's.
+    errors = refusal_messages(fmu_path, 'CoSimulation', {'model_dim': 3, 'large_deformation': True})
+    assert any('large_deformation = true needs the 2D section' in m for m in errors), errors
+
+
+def test_model_exchange_refuses_the_3d_fold(fmu_path):
+    # Model Exchange declares the 2D reduced fold's states; the 3D basis is larger.
+    errors = refusal_messages(fmu_path, 'ModelExchange', {'model_dim': 3})
+    assert any('model_dim = 3 runs in Co-Simulation only' in m for m in errors), errors

@@ -11,6 +11,7 @@ import numpy as np
 import fmpy
 import pytest
 
+import fmu_slaves
 from analysis import fundamental_frequency, peak_to_peak, source_metrics, window
 
 # metric: (low, high) of the adult male modal voice (issue 6)
@@ -97,16 +98,8 @@ def test_two_runs_with_the_same_inputs_are_identical(fmu_path, default_run):
         assert np.array_equal(default_run[name], again[name]), name
 
 
-def collect_log():
-    messages = []
-
-    def logger(env, instance, status, category, message):
-        messages.append((status, (category or b'').decode(), (message or b'').decode()))
-    return messages, logger
-
-
 def test_errors_reach_the_importer_through_its_logger(fmu_path):
-    messages, logger = collect_log()
+    messages, logger = fmu_slaves.collect_log()
     with pytest.raises(fmpy.fmi1.FMICallException):
         fmpy.simulate_fmu(fmu_path, stop_time=0.01, start_values={'p_sub': float('nan')}, logger=logger)
     assert any(s == 3 and c == 'logStatusError' and 'p_sub = NaN' in m for s, c, m in messages), messages
@@ -115,7 +108,7 @@ def test_errors_reach_the_importer_through_its_logger(fmu_path):
 def test_a_numerical_blow_up_ends_the_run_with_its_time_and_place(fmu_path):
     # 30 kPa is over ten times the largest phonation pressure: the linear folds leave
     # their range. fmi2Discard with fmi2Terminated: FMPy stops and returns what it had.
-    messages, logger = collect_log()
+    messages, logger = fmu_slaves.collect_log()
     r = fmpy.simulate_fmu(fmu_path, stop_time=0.05, output_interval=1e-4, start_values={'p_sub': 3e4},
                           logger=logger)
     assert 0 < r['time'][-1] < 0.05, 'FMPy returns the run up to the last good time'
