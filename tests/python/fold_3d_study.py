@@ -6,7 +6,8 @@ measured over its last 0.3 s (tests/python/analysis.py):
     reduced (40 modes), against the finest of each;
   - 2D: the 2D section (the FMU's default model) at the same section sizes;
   - cost: µs per step of each case (`vocalfold bench`, all in this one script).
-Writes results/fold3d/ (table.csv, bench.csv, report.md). About 40 min on 2 cores.
+Writes results/fold3d/ (table.csv, bench.csv, report.md). About 70 min on 2 cores (the
+full-order 3D runs take 6-28 min each).
 
     python tests/python/fold_3d_study.py [--quick]   # --quick: the basis series only
 """
