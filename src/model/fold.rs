@@ -40,9 +40,10 @@ pub const PROBE_X_FRACTION: f64 = 0.9;
 /// GiB; a finer 3D mesh is refused rather than let it exhaust the host's memory.
 pub const MAX_DOFS_3D_IN_TIME: usize = 300_000;
 
-/// Most entries of a 3D fold's dense medial responses (n DOFs × 2 per medial
-/// point, 8 bytes each: 10⁸ are 800 MB).
-pub const MAX_DENSE_ENTRIES_3D: usize = 100_000_000;
+/// Most entries of a fold's dense n × k matrices (its medial responses, a
+/// reduced basis and its static vectors; 8 bytes each: 10⁸ are 800 MB): a fold
+/// that needs more is refused rather than exhaust the host's memory.
+pub const MAX_DENSE_ENTRIES: usize = 100_000_000;
 
 /// What a fold is built from.
 #[derive(Debug, Clone)]
@@ -250,7 +251,8 @@ impl Fold {
         };
         // The medial points: the section's medial nodes, or those of every
         // interior node plane of the 3D fold (the end planes are fixed).
-        let (medial_nodes, coords, levels): (Vec<usize>, Vec<[f64; 2]>, Vec<f64>) = match &tets {
+        let (medial_nodes, medial_ref, levels): (Vec<usize>, Vec<[f64; 2]>, Vec<f64>) = match &tets
+        {
             None => (
                 mesh.medial_nodes.clone(),
                 mesh.medial_nodes.iter().map(|&n| mesh.nodes[n]).collect(),
@@ -273,17 +275,16 @@ impl Fold {
         // Contact keeps K̂⁻¹Cᵀ dense (n × one column per medial point) and a reduced
         // basis one static vector per medial DOF: bounded, as the basis is.
         let dense = dofs.n_free().saturating_mul(2 * medial_eqs.len());
-        if tets.is_some() && dense > MAX_DENSE_ENTRIES_3D {
+        if tets.is_some() && dense > MAX_DENSE_ENTRIES {
             return Err(format!(
                 "the 3D fold's {} DOFs × {} medial DOFs ({} M entries) exceed the {} M its dense \
                  contact responses and static vectors may take; use a larger mesh_size or z_size",
                 dofs.n_free(),
                 2 * medial_eqs.len(),
                 dense / 1_000_000,
-                MAX_DENSE_ENTRIES_3D / 1_000_000
+                MAX_DENSE_ENTRIES / 1_000_000
             ));
         }
-        let medial_ref = coords;
         let (per_slice, stride) = match &tets {
             None => (medial_ref.len(), 0),
             Some(_) => {

@@ -282,10 +282,20 @@ impl VocalFoldPair {
         let n = rest.len();
         let slices = folds[LEFT].slices(p.n_slices as usize);
         let n_slices = slices.len();
-        // Each medial point's tributary x-length within its slice.
+        // A section's slices all see the same points, scaled by their shape
+        // values (the law sums over the slices); a 3D plane's points are its own,
+        // each standing for its plane's width and moving with shape 1.
+        let planes = folds[LEFT].is_3d();
+        let (distinct, widths, shapes) = if planes {
+            (n_slices, vec![1.0], vec![1.0])
+        } else {
+            (1, slices.width.clone(), slices.shape.clone())
+        };
+        // Each medial point's tributary x-length within its slice (× its plane's width).
         let mut tributary = vec![0.0; n];
-        for j in 0..if folds[LEFT].is_3d() { n_slices } else { 1 } {
+        for j in 0..distinct {
             let r = folds[LEFT].slice_points(j);
+            let width = if planes { slices.width[j] } else { 1.0 };
             for k in r.clone() {
                 let lo = if k > r.start {
                     rest[k][0] - rest[k - 1][0]
@@ -297,43 +307,19 @@ impl VocalFoldPair {
                 } else {
                     0.0
                 };
-                tributary[k] = 0.5 * (lo + hi);
+                tributary[k] = 0.5 * (lo + hi) * width;
             }
         }
-        let rest_gap = pair_gap.iter().map(|g| g + 2.0 * y_shift).collect();
-        let contact = if folds[LEFT].is_3d() {
-            // Each point is its own plane's: its area is a_k × the plane's width,
-            // and its gap moves with its own displacement (shape 1).
-            for j in 0..n_slices {
-                for k in folds[LEFT].slice_points(j) {
-                    tributary[k] *= slices.width[j];
-                }
-            }
-            ContactLaw {
-                stiffness: p.contact_stiffness,
-                rest_gap,
-                tributary,
-                widths: vec![1.0],
-                shapes: vec![1.0],
-            }
-        } else {
-            ContactLaw {
-                stiffness: p.contact_stiffness,
-                rest_gap,
-                tributary,
-                widths: slices.width.clone(),
-                shapes: slices.shape.clone(),
-            }
+        let contact = ContactLaw {
+            stiffness: p.contact_stiffness,
+            rest_gap: pair_gap.iter().map(|g| g + 2.0 * y_shift).collect(),
+            tributary,
+            widths,
+            shapes,
         };
         let forces = [0, 1].map(|i| vec![0.0; folds[i].n_coordinates()]);
-        let mid_contact = {
-            let mid = slices.middle();
-            if folds[LEFT].is_3d() {
-                (folds[LEFT].slice_points(mid), 1.0)
-            } else {
-                (0..n, slices.shape[mid])
-            }
-        };
+        let mid = slices.middle();
+        let mid_contact = (folds[LEFT].slice_points(mid), slices.shape[mid]);
         Ok(Self {
             flow: FlowParams {
                 rho: p.rho_air,

@@ -12,6 +12,7 @@
 //! the fold already has. The basis is then diagonalised (M-orthonormal,
 //! Ψᵀ K Ψ = diag λ) so that each coordinate steps on its own.
 
+use super::fold::MAX_DENSE_ENTRIES;
 use crate::assembly::SymMatrix;
 use crate::solver::{lowest_modes, Newmark};
 use nalgebra::{DMatrix, SymmetricEigen};
@@ -19,11 +20,6 @@ use nalgebra::{DMatrix, SymmetricEigen};
 /// Relative size below which an M-eigenvalue of the added vectors counts as
 /// dependence (a static response already in the span): its direction is dropped.
 const DEPENDENCE: f64 = 1e-10;
-
-/// Most entries of the dense basis Ψ (n × N, 8 bytes each; its build holds a few
-/// matrices of that size): 10⁸ is 800 MB. A larger basis (a fine 3D fold with
-/// one static vector per medial DOF) is refused rather than exhaust memory.
-const MAX_BASIS_ENTRIES: usize = 100_000_000;
 
 #[derive(Debug, Clone)]
 pub struct ReducedBasis {
@@ -70,12 +66,13 @@ impl ReducedBasis {
     ) -> Result<Self, String> {
         let n = integrator.n();
         let width = n_modes.min(n) + medial_eqs.len();
-        if n.saturating_mul(width) > MAX_BASIS_ENTRIES {
+        // Ψ is n × N and its build holds a few matrices of that size.
+        if n.saturating_mul(width) > MAX_DENSE_ENTRIES {
             return Err(format!(
                 "reduced fold: the basis would be {n} × {width} ({} M entries), more than \
                  {} M; use fewer n_modes or a coarser mesh",
                 n * width / 1_000_000,
-                MAX_BASIS_ENTRIES / 1_000_000
+                MAX_DENSE_ENTRIES / 1_000_000
             ));
         }
         let phi = match kind {

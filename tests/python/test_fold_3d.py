@@ -23,24 +23,23 @@ def run_3d(fmu_path):
                              start_values={'p_sub': 800.0, **SETTINGS})
 
 
-def test_the_3d_fold_co_simulates_through_fmpy_as_the_cli_runs_it(run_3d, cli_path, tmp_path):
-    out = tmp_path / 'cli3d.csv'
-    args = [cli_path, 'simulate', '--stop-time', '0.2', '--step', '1e-4', '--p-sub', '800',
+def cli_run(cli_path, out, stop, settings):
+    """`vocalfold simulate` at 800 Pa with `settings`, read back from its CSV."""
+    args = [cli_path, 'simulate', '--stop-time', str(stop), '--step', '1e-4', '--p-sub', '800',
             '--out', str(out), '--quiet']
-    for k, v in SETTINGS.items():
+    for k, v in settings.items():
         args += ['--set', f'{k}={v}']
     subprocess.run(args, check=True)
-    cli = np.genfromtxt(out, delimiter=',', names=True, deletechars='')
+    return np.genfromtxt(out, delimiter=',', names=True, deletechars='')
+
+
+def test_the_3d_fold_co_simulates_through_fmpy_as_the_cli_runs_it(run_3d, cli_path, tmp_path):
+    cli = cli_run(cli_path, tmp_path / 'cli3d.csv', 0.2, SETTINGS)
     assert len(cli) == len(run_3d)
     for name in run_3d.dtype.names:
         np.testing.assert_array_equal(cli[name], run_3d[name].astype(np.float64), err_msg=name)
     # And it is the 3D fold: the 2D section with the same settings runs otherwise.
-    flat = tmp_path / 'cli2d.csv'
-    args_2d = [a.replace('model_dim=3', 'model_dim=2') for a in args]
-    args_2d[args_2d.index(str(out))] = str(flat)
-    args_2d[args_2d.index('0.2')] = '0.01'
-    subprocess.run(args_2d, check=True)
-    section = np.genfromtxt(flat, delimiter=',', names=True, deletechars='')
+    section = cli_run(cli_path, tmp_path / 'cli2d.csv', 0.01, dict(SETTINGS, model_dim=2))
     assert not np.allclose(section['Q'][1:], cli['Q'][1:len(section)], rtol=0.01)
 
 
