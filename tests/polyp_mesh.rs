@@ -5,7 +5,7 @@
 use std::collections::HashMap;
 use vocalfold::geometry::{LayerProfile, Polyp};
 use vocalfold::mesh::{
-    fold_section, fold_tets, Layer, PolypMeshing, TetMesh, DEFAULT_POLYP_INTERVALS,
+    fold_section, fold_tets, Layer, PolypJoint, PolypMeshing, TetMesh, DEFAULT_POLYP_INTERVALS,
 };
 
 const L: f64 = 0.014;
@@ -17,12 +17,19 @@ fn polyp(a: f64, b: f64, c: f64, shift: f64) -> Polyp {
 }
 
 fn meshing(p: Polyp, intervals: usize) -> PolypMeshing {
+    joined(p, intervals, PolypJoint::Matched)
+}
+
+fn joined(p: Polyp, intervals: usize, joint: PolypJoint) -> PolypMeshing {
     PolypMeshing {
         placed: p.place(&LayerProfile::default_profile(), L).unwrap(),
         intervals,
         attach: true,
+        joint,
     }
 }
+
+const JOINTS: [PolypJoint; 2] = [PolypJoint::Matched, PolypJoint::Tied];
 
 fn polyp_volume(m: &TetMesh) -> f64 {
     (0..m.tets.len())
@@ -45,11 +52,11 @@ const FITTING: [(f64, f64, f64, f64); 5] = [
 #[test]
 fn polyp_mass_is_within_one_percent_of_two_thirds_pi_abc_rho_and_converges() {
     let profile = LayerProfile::default_profile();
-    for (a, b, c, shift) in FITTING {
+    for ((a, b, c, shift), joint) in FITTING.into_iter().flat_map(|f| JOINTS.map(|j| (f, j))) {
         let p = polyp(a, b, c, shift);
         let nominal = p.nominal_volume() * p.rho;
         let err = |n: usize| {
-            let pm = meshing(p, n);
+            let pm = joined(p, n, joint);
             assert!(
                 (pm.placed.volume() / p.nominal_volume() - 1.0).abs() < 1e-9,
                 "uncut"
@@ -58,7 +65,7 @@ fn polyp_mass_is_within_one_percent_of_two_thirds_pi_abc_rho_and_converges() {
             (polyp_volume(&m) * p.rho - nominal).abs() / nominal
         };
         let (default, fine, finer) = (err(DEFAULT_POLYP_INTERVALS), err(32), err(64));
-        println!("{p:?}: {default} → {fine} → {finer}");
+        println!("{joint:?} {p:?}: {default} → {fine} → {finer}");
         assert!(default < 0.01, "{p:?}: mass off by {default}");
         // Converging (the rim's √ makes single steps irregular: over two
         // doublings the error must at least halve).
@@ -162,4 +169,130 @@ fn the_section_polyp_has_the_half_ellipse_area_and_a_graph_surface() {
     // The flow model needs the wetted surface as y(x): x strictly increasing.
     let xs: Vec<f64> = s.medial_nodes.iter().map(|&n| s.nodes[n][0]).collect();
     assert!(xs.windows(2).all(|w| w[1] > w[0]));
+}
+
+/// The x–z projected area of a triangle (the polyp's columns rise along y).
+fn projected_area(m: &TetMesh, f: [usize; 3]) -> f64 {
+    let [a, b, c] = f.map(|n| m.nodes[n]);
+    0.5 * ((b[0] - a[0]) * (c[2] - a[2]) - (c[0] - a[0]) * (b[2] - a[2])).abs()
+}
+
+#[test]
+fn the_tied_polyp_is_watertight_over_its_base_and_its_ties_interpolate_fold_faces() {
+    let profile = LayerProfile::default_profile();
+    for (a, b, c, shift) in FITTING {
+        let pm = joined(
+            polyp(a, b, c, shift),
+            DEFAULT_POLYP_INTERVALS,
+            PolypJoint::Tied,
+        );
+        let (_, m) = fold_tets(&profile, H, L, Z_LAYERS, Some(&pm)).unwrap();
+        assert!((0..m.tets.len()).all(|t| m.volume(t) > 0.0));
+        assert!(!m.ties.is_empty());
+        // Each tie: weights in (0, 1] summing to 1, the node at the weighted
+        // masters, the masters fold nodes of the medial surface.
+        let fold_nodes = m.levels * m.per_level;
+        let medial: std::collections::HashSet<usize> = m.medial.iter().flatten().copied().collect();
+        for t in &m.ties {
+            let sum: f64 = t.masters.iter().map(|&(_, w)| w).sum();
+            assert!((sum - 1.0).abs() < 1e-14 && t.masters.iter().all(|&(_, w)| w > 0.0));
+            assert!(t
+                .masters
+                .iter()
+                .all(|&(n, _)| n < fold_nodes && medial.contains(&n)));
+            for c in 0..3 {
+                let x: f64 = t.masters.iter().map(|&(n, w)| w * m.nodes[n][c]).sum();
+                assert!((x - m.nodes[t.node][c]).abs() < 1e-15, "tie position");
+            }
+        }
+        // The polyp region's boundary: the faces on the fold (all nodes fold or
+        // tied nodes) and the rest (its outer surface, and a wall where cut).
+        // Over the footprint both cover the x–z plane once: equal projected
+        // areas, so no overlap and no gap between the stacks.
+        let tied: std::collections::HashSet<usize> = m.ties.iter().map(|t| t.node).collect();
+        let mut faces: HashMap<[usize; 3], usize> = HashMap::new();
+        for (t, tet) in m.tets.iter().enumerate() {
+            if m.layers[t] != Layer::Polyp {
+                continue;
+            }
+            for skip in 0..4 {
+                let mut f: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| tet[i]).collect();
+                f.sort_unstable();
+                *faces.entry([f[0], f[1], f[2]]).or_default() += 1;
+            }
+        }
+        assert!(faces.values().all(|&c| c <= 2));
+        let (mut base, mut outer) = (0.0, 0.0);
+        for (f, &count) in &faces {
+            if count == 1 {
+                if f.iter().all(|n| *n < fold_nodes || tied.contains(n)) {
+                    base += projected_area(&m, *f);
+                } else {
+                    outer += projected_area(&m, *f);
+                }
+            }
+        }
+        assert!(
+            base > 0.0 && (outer / base - 1.0).abs() < 1e-9,
+            "base {base}, outer {outer}"
+        );
+    }
+}
+
+#[test]
+fn the_tied_fold_has_no_strain_energy_in_a_rigid_motion() {
+    // Every element, fold or polyp, sees a linear field exactly through the
+    // ties only if their weights interpolate the fold's faces: K (condensed, no
+    // supports) must annihilate the six rigid motions.
+    use vocalfold::assembly::tet_matrices_tied;
+    use vocalfold::model::{Parameters, LEFT};
+    let profile = LayerProfile::default_profile();
+    let pm = joined(polyp(1.5e-3, 1.0e-3, 1.0e-3, 1.17e-3), 8, PolypJoint::Tied);
+    let (_, mut m) = fold_tets(&profile, 6e-4, L, 8, Some(&pm)).unwrap();
+    m.fixed_nodes.clear();
+    let (dofs, fm) = tet_matrices_tied(&m, &Parameters::default().region_materials(LEFT));
+    assert!(dofs.n_free() < 3 * m.nodes.len(), "tied nodes have no DOFs");
+    let scale = fm.k.values().iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for motion in 0..6 {
+        let r: Vec<f64> = (0..dofs.n_free())
+            .map(|e| {
+                let (node, c) = dofs.dof_of(e);
+                let p = m.nodes[node];
+                if motion < 3 {
+                    f64::from(c == motion)
+                } else {
+                    // Rotation about axis motion − 3: ω × p.
+                    let mut w = [0.0; 3];
+                    w[motion - 3] = 1.0;
+                    let cross = [
+                        w[1] * p[2] - w[2] * p[1],
+                        w[2] * p[0] - w[0] * p[2],
+                        w[0] * p[1] - w[1] * p[0],
+                    ];
+                    cross[c] / L
+                }
+            })
+            .collect();
+        let mut kr = vec![0.0; dofs.n_free()];
+        fm.k.mul_add(&r, 1.0, &mut kr);
+        let worst = kr.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(
+            worst < 1e-9 * scale,
+            "rigid motion {motion}: |K r| = {worst}, max K {scale}"
+        );
+        // Mass: rᵀ M r of a translation is the total mass, fold + polyp.
+        if motion == 0 {
+            let mut mr = vec![0.0; dofs.n_free()];
+            fm.m.mul_add(&r, 1.0, &mut mr);
+            let mass: f64 = r.iter().zip(&mr).map(|(a, b)| a * b).sum();
+            let materials = Parameters::default().region_materials(LEFT);
+            let exact: f64 = (0..m.tets.len())
+                .map(|t| m.volume(t) * materials[m.layers[t] as usize].rho)
+                .sum();
+            assert!(
+                (mass / exact - 1.0).abs() < 1e-12,
+                "mass {mass} against {exact}"
+            );
+        }
+    }
 }

@@ -4,8 +4,8 @@
 //! the polyp's and not the refinement's).
 
 use vocalfold::geometry::{LayerProfile, Polyp};
-use vocalfold::mesh::DEFAULT_POLYP_INTERVALS;
-use vocalfold::modal::{fold_modes, ApModel, Dim, ModalSpec};
+use vocalfold::mesh::{PolypJoint, DEFAULT_POLYP_INTERVALS};
+use vocalfold::modal::{fold_modes, ApModel, Dim, ModalPolyp, ModalSpec};
 use vocalfold::model::{Parameters, LEFT};
 
 /// ω₁..ω₄ [Hz] of the fold with `polyp` (attached or, `healthy`, only meshed for).
@@ -20,7 +20,12 @@ fn frequencies(polyp: Polyp, healthy: bool) -> Vec<f64> {
         length: p.posture_length(),
         ap: ApModel::None,
         prestress: p.prestress(LEFT),
-        polyp: Some((polyp, DEFAULT_POLYP_INTERVALS, !healthy)),
+        polyp: Some(ModalPolyp {
+            polyp,
+            intervals: DEFAULT_POLYP_INTERVALS,
+            attach: !healthy,
+            joint: PolypJoint::Matched,
+        }),
     };
     fold_modes(&LayerProfile::default_profile(), &spec, 4)
         .unwrap()

@@ -4,9 +4,11 @@
 mod dof_map;
 mod fold_matrices;
 mod pattern;
+mod tie;
 
 pub use dof_map::DofMap;
 pub use fold_matrices::{
     tet_matrices, tri_matrices, tri_section_matrices, FoldMatrices, RegionMaterials,
 };
 pub use pattern::{SparsePattern, SymMatrix};
+pub use tie::tet_matrices_tied;

@@ -2,8 +2,10 @@
 
 use super::CliResult;
 use crate::assembly::SymMatrix;
-use crate::mesh::{write_tet_vtu, write_vtu, Layer, VtuField, DEFAULT_POLYP_INTERVALS};
-use crate::modal::{fold_modes, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal, ModalSpec};
+use crate::mesh::{write_tet_vtu, write_vtu, Layer, PolypJoint, VtuField, DEFAULT_POLYP_INTERVALS};
+use crate::modal::{
+    fold_modes, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal, ModalPolyp, ModalSpec,
+};
 use crate::model::pair::load_profile;
 use crate::model::{Simulation, LEFT};
 use std::io::Write;
@@ -41,6 +43,13 @@ pub struct ModalArgs {
     /// Intervals across the polyp's footprint (with `--set left.polyp=true`).
     #[arg(long, default_value_t = DEFAULT_POLYP_INTERVALS)]
     pub polyp_intervals: usize,
+    /// 3D: how the polyp's mesh joins the fold's: matched (the fold refined over
+    /// the footprint, sharing the polyp's base nodes; as the fold in time) or tied
+    /// (the fold's own unrefined mesh, the polyp on a subdivision of the faces
+    /// under it, its base nodes tied to them: a comparison that shows what an
+    /// unrefined fold under a stiff polyp does; README, The polyp).
+    #[arg(long, default_value = "matched")]
+    pub polyp_mesh: String,
     /// With a polyp set: mesh as for it but leave it off (the healthy fold on
     /// the same mesh, the reference for the polyp's frequency shifts).
     #[arg(long)]
@@ -74,9 +83,12 @@ pub fn spec_from(
         length: p.posture_length(),
         ap,
         prestress: p.prestress(LEFT),
-        polyp: p
-            .polyp_of(LEFT)
-            .map(|polyp| (polyp, DEFAULT_POLYP_INTERVALS, true)),
+        polyp: p.polyp_of(LEFT).map(|polyp| ModalPolyp {
+            polyp,
+            intervals: DEFAULT_POLYP_INTERVALS,
+            attach: true,
+            joint: PolypJoint::Matched,
+        }),
     }
 }
 
@@ -106,14 +118,27 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     if sim.params.polyp_on[1] {
         return Err("modal analyses one fold, the left: set the polyp as left.polyp".into());
     }
-    if let Some((_, n, attach)) = spec.polyp.as_mut() {
+    let joint = match a.polyp_mesh.as_str() {
+        "tied" => PolypJoint::Tied,
+        "matched" => PolypJoint::Matched,
+        other => return Err(format!("--polyp-mesh {other}: must be tied or matched").into()),
+    };
+    if let Some(mp) = spec.polyp.as_mut() {
         if !(2..=200).contains(&a.polyp_intervals) {
             return Err(
                 format!("--polyp-intervals {}: must be 2 to 200", a.polyp_intervals).into(),
             );
         }
-        *n = a.polyp_intervals;
-        *attach = !a.healthy_reference;
+        mp.intervals = a.polyp_intervals;
+        mp.attach = !a.healthy_reference;
+        mp.joint = joint;
+        if joint == PolypJoint::Tied && dim == Dim::Three && a.export_matrices.is_some() {
+            return Err(
+                "--export-matrices writes the matrices of node-matched meshes: add \
+                        --polyp-mesh matched"
+                    .into(),
+            );
+        }
     } else if a.healthy_reference {
         return Err("--healthy-reference needs a polyp to mesh for (--set left.polyp=true)".into());
     }
@@ -142,7 +167,8 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         "solve_seconds": r.solve_seconds,
         "nnz_K": r.k.values().len(),
         "healthy_reference": a.healthy_reference,
-        "polyp": spec.polyp.zip(r.polyp).map(|((p, n, _), placed)| {
+        "polyp": spec.polyp.zip(r.polyp).map(|(mp, placed)| {
+            let (p, n) = (mp.polyp, mp.intervals);
             // The 2D section stands for a polyp uniform along the fold length.
             let mesh_mass = r.region_volume(Layer::Polyp) * p.rho;
             serde_json::json!({
@@ -150,6 +176,7 @@ pub fn modal(a: &ModalArgs) -> CliResult {
                 "alpha": p.alpha, "rho_kg_m3": p.rho, "nu": p.nu,
                 "centre_x_m": placed.x0, "centre_z_m": placed.z0,
                 "footprint_intervals": n,
+                "mesh_joint": if dim == Dim::Three { Some(a.polyp_mesh.as_str()) } else { None },
                 "mass_mesh_kg": mesh_mass,
                 "mass_exact_kg": if dim == Dim::Three { Some(placed.volume() * p.rho) } else { None },
                 "mass_two_thirds_pi_abc_rho_kg": p.nominal_volume() * p.rho,

@@ -23,6 +23,17 @@ pub struct TetMesh {
     pub per_level: usize,
     /// z of each node level [m].
     pub zs: Vec<f64>,
+    /// Nodes without DOFs of their own (a tied polyp's base, `tied_polyp`);
+    /// empty for a node-matched mesh.
+    pub ties: Vec<Tie>,
+}
+
+/// A node whose displacement is Σ w_k u(master_k): the linear interpolation of
+/// the fold's surface face it lies on (weights ≥ 0, summing to 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tie {
+    pub node: usize,
+    pub masters: Vec<(usize, f64)>,
 }
 
 impl TetMesh {
@@ -36,6 +47,15 @@ impl TetMesh {
         (0..self.levels)
             .min_by(|&a, &b| (self.zs[a] - z).abs().total_cmp(&(self.zs[b] - z).abs()))
             .unwrap_or(0)
+    }
+
+    /// Sets the tied nodes of a nodal field (3 components per node) from their masters.
+    pub fn fill_tied(&self, u: &mut [f64]) {
+        for t in &self.ties {
+            for c in 0..3 {
+                u[3 * t.node + c] = t.masters.iter().map(|&(m, w)| w * u[3 * m + c]).sum();
+            }
+        }
     }
 
     /// The node of 2D node `n` on z-level `k`.
@@ -116,6 +136,7 @@ pub fn extrude_levels(section: &TriMesh, zs: &[f64]) -> TetMesh {
         levels,
         per_level,
         zs: zs.to_vec(),
+        ties: Vec::new(),
     }
 }
 

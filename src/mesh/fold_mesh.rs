@@ -7,8 +7,8 @@
 
 use super::section_mesher::check_size;
 use super::{
-    attach_polyp_3d, attach_polyp_section, extrude, extrude_levels, mesh_section,
-    mesh_section_columns, stations, MeshError, Refinement, TetMesh, TriMesh,
+    attach_polyp_3d, attach_polyp_3d_tied, attach_polyp_section, extrude, extrude_levels,
+    mesh_section, mesh_section_columns, stations, MeshError, Refinement, TetMesh, TriMesh,
 };
 use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 
@@ -21,15 +21,30 @@ pub const DEFAULT_POLYP_INTERVALS: usize = 16;
 /// Most nodes of a 3D fold (checked before it is extruded).
 pub const MAX_NODES_3D: usize = 1_000_000;
 
+/// How a 3D polyp's mesh joins the fold's (the 2D section is always matched).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PolypJoint {
+    /// The fold's columns and node levels refined over the footprint and the
+    /// polyp stacked on its surface faces, sharing their nodes. The fold in time
+    /// needs it: its flow planes are the node levels.
+    #[default]
+    Matched,
+    /// The fold's own mesh; the polyp stacked on a subdivision of the surface
+    /// faces under it, its base nodes tied to those faces (`tied_polyp`): the
+    /// same footprint resolution at a fraction of the DOFs (modal studies).
+    Tied,
+}
+
 /// A polyp to mesh, and how finely.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PolypMeshing {
     pub placed: PlacedPolyp,
     /// Intervals across each diameter of the footprint.
     pub intervals: usize,
-    /// False: the refined mesh only, without the polyp (the healthy fold on
+    /// False: the fold's mesh only, without the polyp (the healthy fold on
     /// the same mesh, the reference of a polyp's frequency shifts).
     pub attach: bool,
+    pub joint: PolypJoint,
 }
 
 impl PolypMeshing {
@@ -46,6 +61,7 @@ impl PolypMeshing {
             placed: polyp.place(profile, length)?,
             intervals,
             attach,
+            joint: PolypJoint::Matched,
         })
     }
 
@@ -133,6 +149,9 @@ pub fn fold_tets(
     check_size(profile, h)?;
     // In 3D the rim crosses the tensor grid obliquely: uniform stations.
     let rx = pm.x_refinement(false);
+    if pm.joint == PolypJoint::Tied {
+        return tied_fold(profile, h, length, z_layers, pm, rx.spacing);
+    }
     let xs = stations(0.0, profile.thickness, h, Some(rx));
     let section = mesh_section_columns(profile, h, &xs)?;
     let rz = pm.z_refinement();
@@ -157,5 +176,64 @@ pub fn fold_tets(
         |x, z| placed.height(x, z),
         pm.layers(rx.spacing.min(rz.spacing).min(h)),
     );
+    Ok((section, mesh))
+}
+
+/// The 3D fold on its own mesh with the polyp tied to it: the medial faces
+/// under the footprint subdivided so that the sub-spacing is at most the
+/// matched mesh's footprint spacing in x and in z.
+fn tied_fold(
+    profile: &LayerProfile,
+    h: f64,
+    length: f64,
+    z_layers: usize,
+    pm: &PolypMeshing,
+    x_spacing: f64,
+) -> Result<(TriMesh, TetMesh), MeshError> {
+    let section = mesh_section(profile, h)?;
+    let mut mesh = extrude(&section, length, z_layers);
+    if !pm.attach {
+        return Ok((section, mesh));
+    }
+    let placed = pm.placed;
+    let z_spacing = pm.z_refinement().spacing;
+    let (b, a) = (placed.polyp.b, placed.polyp.a);
+    let touches = |x: [f64; 2], z: [f64; 2]| {
+        x[1] >= placed.x0 - b
+            && x[0] <= placed.x0 + b
+            && z[1] >= placed.z0 - a
+            && z[0] <= placed.z0 + a
+    };
+    // The faces under the footprint, and their largest x and z extents (they set n).
+    let mut faces = Vec::new();
+    let mut extent = [0.0f64; 2];
+    for f in super::polyp_mesh::wetted_faces(&mesh) {
+        let p = f.map(|i| mesh.nodes[i]);
+        let span = |c: usize| {
+            let v = [p[0][c], p[1][c], p[2][c]];
+            let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            [lo, hi]
+        };
+        let (xr, zr) = (span(0), span(2));
+        if touches(xr, zr) {
+            extent = [extent[0].max(xr[1] - xr[0]), extent[1].max(zr[1] - zr[0])];
+            faces.push(f);
+        }
+    }
+    let n = (extent[0] / x_spacing)
+        .max(extent[1] / z_spacing)
+        .ceil()
+        .max(1.0) as usize;
+    let layers = pm.layers(x_spacing.min(z_spacing).min(h));
+    let bound = mesh.nodes.len() + faces.len() * (n + 1) * (n + 2) / 2 * (layers + 1);
+    if bound > MAX_NODES_3D {
+        return Err(MeshError(format!(
+            "the tied polyp could add {bound} nodes (each of {} faces subdivided {n} × {n}), \
+             more than {MAX_NODES_3D}; use fewer polyp intervals",
+            faces.len()
+        )));
+    }
+    attach_polyp_3d_tied(&mut mesh, &faces, |x, z| placed.height(x, z), n, layers);
     Ok((section, mesh))
 }

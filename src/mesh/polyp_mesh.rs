@@ -93,29 +93,7 @@ pub fn attach_polyp_3d(
 ) -> usize {
     let layers = layers.max(1);
     let surface: Vec<usize> = mesh.medial.iter().flatten().copied().collect();
-    let on_surface: std::collections::HashSet<usize> = surface.iter().copied().collect();
-    // The fold's boundary faces that lie on the medial surface.
-    let mut faces: HashMap<[usize; 3], usize> = HashMap::new();
-    for t in &mesh.tets {
-        for skip in 0..4 {
-            let mut f = [0; 3];
-            let mut j = 0;
-            for (i, &n) in t.iter().enumerate() {
-                if i != skip {
-                    f[j] = n;
-                    j += 1;
-                }
-            }
-            f.sort_unstable();
-            *faces.entry(f).or_default() += 1;
-        }
-    }
-    let mut wetted: Vec<[usize; 3]> = faces
-        .into_iter()
-        .filter(|(f, count)| *count == 1 && f.iter().all(|n| on_surface.contains(n)))
-        .map(|(f, _)| f)
-        .collect();
-    wetted.sort_unstable();
+    let wetted = wetted_faces(mesh);
 
     let fixed: std::collections::HashSet<usize> = mesh.fixed_nodes.iter().copied().collect();
     let nodes = &mut mesh.nodes;
@@ -143,26 +121,7 @@ pub fn attach_polyp_3d(
         if a[layers] == f[0] && b[layers] == f[1] && c[layers] == f[2] {
             continue;
         }
-        for k in 0..layers {
-            let (a0, b0, c0, a1, b1, c1) = (a[k], b[k], c[k], a[k + 1], b[k + 1], c[k + 1]);
-            for mut t in [[a0, b0, c0, c1], [a0, b0, b1, c1], [a0, a1, b1, c1]] {
-                let mut distinct = t.to_vec();
-                distinct.sort_unstable();
-                distinct.dedup();
-                if distinct.len() < 4 {
-                    continue;
-                }
-                let v = super::signed_volume(&t.map(|i| mesh.nodes[i]));
-                if v == 0.0 {
-                    continue;
-                }
-                if v < 0.0 {
-                    t.swap(0, 1);
-                }
-                mesh.tets.push(t);
-                mesh.layers.push(Layer::Polyp);
-            }
-        }
+        stack_prism(mesh, [a, b, c], layers);
     }
     for level in &mut mesh.medial {
         for n in level.iter_mut() {
@@ -170,4 +129,59 @@ pub fn attach_polyp_3d(
         }
     }
     mesh.tets.len() - before
+}
+
+/// The fold's boundary faces on the medial surface (node indices sorted).
+pub(super) fn wetted_faces(mesh: &TetMesh) -> Vec<[usize; 3]> {
+    let on_surface: std::collections::HashSet<usize> =
+        mesh.medial.iter().flatten().copied().collect();
+    let mut faces: HashMap<[usize; 3], usize> = HashMap::new();
+    for t in &mesh.tets {
+        for skip in 0..4 {
+            let mut f = [0; 3];
+            let mut j = 0;
+            for (i, &n) in t.iter().enumerate() {
+                if i != skip {
+                    f[j] = n;
+                    j += 1;
+                }
+            }
+            f.sort_unstable();
+            *faces.entry(f).or_default() += 1;
+        }
+    }
+    let mut wetted: Vec<[usize; 3]> = faces
+        .into_iter()
+        .filter(|(f, count)| *count == 1 && f.iter().all(|n| on_surface.contains(n)))
+        .map(|(f, _)| f)
+        .collect();
+    wetted.sort_unstable();
+    wetted
+}
+
+/// Stacks the prisms between the node columns `a`, `b`, `c` (layer 0 = the
+/// base face, whose nodes are in increasing index order: the extrusion's
+/// vertex-index rule, so that neighbouring stacks share their side faces), each
+/// split into three tetrahedra; degenerate ones (over the rim) are dropped.
+pub(super) fn stack_prism(mesh: &mut TetMesh, [a, b, c]: [&Vec<usize>; 3], layers: usize) {
+    for k in 0..layers {
+        let (a0, b0, c0, a1, b1, c1) = (a[k], b[k], c[k], a[k + 1], b[k + 1], c[k + 1]);
+        for mut t in [[a0, b0, c0, c1], [a0, b0, b1, c1], [a0, a1, b1, c1]] {
+            let mut distinct = t.to_vec();
+            distinct.sort_unstable();
+            distinct.dedup();
+            if distinct.len() < 4 {
+                continue;
+            }
+            let v = super::signed_volume(&t.map(|i| mesh.nodes[i]));
+            if v == 0.0 {
+                continue;
+            }
+            if v < 0.0 {
+                t.swap(0, 1);
+            }
+            mesh.tets.push(t);
+            mesh.layers.push(Layer::Polyp);
+        }
+    }
 }

@@ -7,11 +7,11 @@ mod outline;
 pub use outline::{boundary_loop, plot_mode_outlines};
 
 use crate::assembly::{
-    tet_matrices, tri_matrices, tri_section_matrices, DofMap, RegionMaterials, SymMatrix,
+    tet_matrices_tied, tri_matrices, tri_section_matrices, DofMap, RegionMaterials, SymMatrix,
 };
 use crate::element::tri3::ZModes;
 use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
-use crate::mesh::{fold_section, fold_tets, Layer, PolypMeshing, TetMesh, TriMesh};
+use crate::mesh::{fold_section, fold_tets, Layer, PolypJoint, PolypMeshing, TetMesh, TriMesh};
 use crate::solver::{lowest_modes_ordered, nested_dissection, Modes, DENSE_LIMIT};
 use std::time::Instant;
 
@@ -54,9 +54,20 @@ pub struct ModalSpec {
     /// Longitudinal fibre stress of the cover, ligament and body at the
     /// posture [Pa] (its geometric stiffness joins K).
     pub prestress: [f64; 3],
-    /// A polyp on the fold, the intervals across its footprint's diameters, and
-    /// whether it is there (false: the healthy fold on the polyp's mesh).
-    pub polyp: Option<(Polyp, usize, bool)>,
+    /// A polyp on the fold.
+    pub polyp: Option<ModalPolyp>,
+}
+
+/// A polyp on the modal fold, and how it is meshed.
+#[derive(Debug, Clone, Copy)]
+pub struct ModalPolyp {
+    pub polyp: Polyp,
+    /// Intervals across the footprint's diameters.
+    pub intervals: usize,
+    /// False: the healthy fold on the polyp's mesh (the reference of its shifts).
+    pub attach: bool,
+    /// 3D: matched to a refined fold, or tied to the fold's own mesh.
+    pub joint: PolypJoint,
 }
 
 pub enum FoldMesh {
@@ -96,8 +107,13 @@ pub fn fold_modes(
     let t0 = Instant::now();
     let polyp = spec
         .polyp
-        .map(|(p, intervals, attach)| {
-            PolypMeshing::new(&p, profile, spec.length, intervals, attach)
+        .map(|mp| {
+            PolypMeshing::new(&mp.polyp, profile, spec.length, mp.intervals, mp.attach).map(|pm| {
+                PolypMeshing {
+                    joint: mp.joint,
+                    ..pm
+                }
+            })
         })
         .transpose()?;
     let (section, mut tets) = match spec.dim {
@@ -145,8 +161,8 @@ pub fn fold_modes(
         }
         Dim::Three => {
             let tets = tets.take().expect("meshed above");
-            let dofs = DofMap::new(tets.nodes.len(), 3, &tets.fixed_nodes);
-            let km = tet_matrices(&tets, &dofs, &spec.materials);
+            // Tied polyp nodes (if any) take their faces' interpolated displacement.
+            let (dofs, km) = tet_matrices_tied(&tets, &spec.materials);
             (FoldMesh::Three(tets), dofs, km)
         }
     };
@@ -193,7 +209,10 @@ impl FoldModal {
 
     /// Mode `i` as a displacement per node (3 components; z = 0 in 2D), fixed DOFs 0.
     pub fn nodal_shape(&self, i: usize) -> Vec<f64> {
-        let full = self.dofs.expand(&self.modes.vectors[i]);
+        let mut full = self.dofs.expand(&self.modes.vectors[i]);
+        if let FoldMesh::Three(t) = &self.mesh {
+            t.fill_tied(&mut full);
+        }
         match self.dofs.per_node() {
             3 => full,
             _ => full.chunks(2).flat_map(|c| [c[0], c[1], 0.0]).collect(),
