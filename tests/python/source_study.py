@@ -5,7 +5,8 @@ the FMU's output) two cases at a time and writes results/source/ (CSV per sweep,
 plots, summary JSON). Usage:
 
     python tests/python/source_study.py [all|sensitivity|posture|pressure|asymmetry|convergence|
-                                         large-deformation|large-deformation-search]
+                                         large-deformation|large-deformation-search|
+                                         longitudinal-3d]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -202,6 +203,29 @@ def large_deformation_search(count=60, seed=7):
     return run_cases(cases, 'large_deformation_search', stop=0.4, window=0.2)
 
 
+THREE_D = {'model_dim': 3, 'mesh_size': 4.5e-4, 'z_size': 1e-3}
+# The default longitudinal Young moduli E_z [Pa] of cover, ligament and body (PARAMETERS.md).
+E_Z = {'cover.E_z': 20000.0, 'ligament.E_z': 66000.0, 'body.E_z': 80000.0}
+
+
+def longitudinal_3d():
+    """The 3D fold in time (model_dim = 3, the modal study's mesh) with the
+    longitudinal Young moduli E_z of all three layers scaled, against the 2D section
+    (README, Calibration): 0.4 s runs measured over the last 0.2 s, about 30 minutes
+    on two cores (a full-order 3D run takes 5-6 min)."""
+    def scaled(f):
+        return {k: v * f for k, v in E_Z.items()}
+    cases = [({'model': '3D', 'E_z_scale': f}, dict(THREE_D, **scaled(f)), 800.0)
+             for f in (1.0, 0.5, 0.35, 0.25)]
+    cases += [({'model': '3D, p_sub × (1 + 1e-9)', 'E_z_scale': 0.25}, dict(THREE_D, **scaled(0.25)),
+               800.0 * (1 + 1e-9))]
+    cases += [({'model': '3D', 'E_z_scale': 0.25}, dict(THREE_D, **scaled(0.25)), p) for p in (600.0, 1000.0)]
+    cases += [({'model': '3D, elongation 0.1', 'E_z_scale': 0.25},
+               dict(THREE_D, elongation=0.1, **scaled(0.25)), 800.0)]
+    cases += [({'model': '2D section', 'E_z_scale': f}, scaled(f), 800.0) for f in (1.0, 0.25)]
+    return run_cases(cases, 'longitudinal_3d', stop=0.4, window=0.2)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
@@ -209,11 +233,13 @@ def main():
     os.makedirs(OUT, exist_ok=True)
     parts = {'sensitivity': sensitivity, 'posture': posture, 'pressure': pressure,
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,
-             'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search}
+             'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
+             'longitudinal-3d': longitudinal_3d}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
-               if k not in ('report', 'large-deformation', 'large-deformation-search')}
+               if k not in ('report', 'large-deformation', 'large-deformation-search',
+                            'longitudinal-3d')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()
