@@ -9,7 +9,8 @@ writes results/polyp-convergence/convergence.csv and convergence.png. With
 against the healthy fold on the same mesh as the footprint's intervals grow
 (4 → 32, the fold refined with them), for a few of the factorial's polyps, and
 the same polyps tied to the unrefined fold (`--polyp-mesh tied`), stiff (their
-α_P) and soft (α_P = 0.1): footprint.csv and footprint.png, about 5 minutes."""
+α_P) and soft (α_P = 0.1): footprint.csv and footprint.png, about 9 minutes (80
+modal runs, one at a time)."""
 import argparse
 import csv
 import json
