@@ -46,8 +46,8 @@ pub struct ModalArgs {
     /// 3D: how the polyp's mesh joins the fold's: matched (the fold refined over
     /// the footprint, sharing the polyp's base nodes; as the fold in time) or tied
     /// (the fold's own unrefined mesh, the polyp on a subdivision of the faces
-    /// under it, its base nodes tied to them: a comparison that shows what an
-    /// unrefined fold under a stiff polyp does; README, The polyp).
+    /// under it, its base nodes tied to them: a cheaper check, right for small and
+    /// flat polyps, half the shift of tall ones; README, The polyp).
     #[arg(long, default_value = "matched")]
     pub polyp_mesh: String,
     /// With a polyp set: mesh as for it but leave it off (the healthy fold on

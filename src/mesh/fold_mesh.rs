@@ -31,7 +31,9 @@ pub enum PolypJoint {
     Matched,
     /// The fold's own mesh; the polyp stacked on a subdivision of the surface
     /// faces under it, its base nodes tied to those faces (`tied_polyp`): the
-    /// same footprint resolution at a fraction of the DOFs (modal studies).
+    /// same footprint resolution at a fraction of the DOFs, but the unrefined
+    /// fold under a tall polyp is too stiff in rocking (README, The polyp): a
+    /// check for small and flat polyps.
     Tied,
 }
 
@@ -135,16 +137,7 @@ pub fn fold_tets(
     polyp: Option<&PolypMeshing>,
 ) -> Result<(TriMesh, TetMesh), MeshError> {
     let Some(pm) = polyp else {
-        let section = mesh_section(profile, h)?;
-        let nodes = section.nodes.len() * (z_layers + 1);
-        if nodes > MAX_NODES_3D {
-            return Err(MeshError(format!(
-                "the 3D fold would have {nodes} nodes, more than {MAX_NODES_3D}; use a larger \
-                 mesh size or element length along z"
-            )));
-        }
-        let tets = extrude(&section, length, z_layers);
-        return Ok((section, tets));
+        return plain_fold(profile, h, length, z_layers);
     };
     check_size(profile, h)?;
     // In 3D the rim crosses the tensor grid obliquely: uniform stations.
@@ -179,6 +172,26 @@ pub fn fold_tets(
     Ok((section, mesh))
 }
 
+/// The section of size `h` extruded into `z_layers` equal layers over `length`,
+/// its node count checked before the extrusion.
+fn plain_fold(
+    profile: &LayerProfile,
+    h: f64,
+    length: f64,
+    z_layers: usize,
+) -> Result<(TriMesh, TetMesh), MeshError> {
+    let section = mesh_section(profile, h)?;
+    let nodes = section.nodes.len() * (z_layers + 1);
+    if nodes > MAX_NODES_3D {
+        return Err(MeshError(format!(
+            "the 3D fold would have {nodes} nodes, more than {MAX_NODES_3D}; use a larger \
+             mesh size or element length along z"
+        )));
+    }
+    let tets = extrude(&section, length, z_layers);
+    Ok((section, tets))
+}
+
 /// The 3D fold on its own mesh with the polyp tied to it: the medial faces
 /// under the footprint subdivided so that the sub-spacing is at most the
 /// matched mesh's footprint spacing in x and in z.
@@ -190,8 +203,7 @@ fn tied_fold(
     pm: &PolypMeshing,
     x_spacing: f64,
 ) -> Result<(TriMesh, TetMesh), MeshError> {
-    let section = mesh_section(profile, h)?;
-    let mut mesh = extrude(&section, length, z_layers);
+    let (section, mut mesh) = plain_fold(profile, h, length, z_layers)?;
     if !pm.attach {
         return Ok((section, mesh));
     }

@@ -45,20 +45,13 @@ pub fn attach_polyp_3d_tied(
 ) -> usize {
     let (n, layers) = (n.max(1), layers.max(1));
     let fixed: HashSet<usize> = mesh.fixed_nodes.iter().copied().collect();
-    // Each sub-node's node column (index 0 = the base), created on first use.
+    // Each sub-node evaluated once, and its node column (index 0 = the base),
+    // created when a stack first uses it.
+    let mut sub_nodes: HashMap<SubKey, SubNode> = HashMap::new();
     let mut columns: HashMap<SubKey, Vec<usize>> = HashMap::new();
     let before = mesh.tets.len();
     let nn = n as u32;
     for f in faces {
-        let position = |mesh: &TetMesh, key: &SubKey| {
-            let mut p = [0.0; 3];
-            for &(node, w) in key.iter().filter(|(_, w)| *w > 0) {
-                for (pc, xc) in p.iter_mut().zip(mesh.nodes[node]) {
-                    *pc += w as f64 / n as f64 * xc;
-                }
-            }
-            p
-        };
         for i in 0..nn {
             for j in 0..nn - i {
                 // The "up" sub-triangle at (i, j) and, where it fits, the "down" one.
@@ -68,28 +61,24 @@ pub fn attach_polyp_3d_tied(
                 }
                 for tri in tris {
                     let keys = tri.map(|[a, b]| sub_key(*f, [a, b, nn - a - b]));
-                    if keys.iter().all(|k| {
-                        let p = position(mesh, k);
-                        height(p[0], p[2]) <= 0.0
-                    }) {
+                    for k in &keys {
+                        sub_nodes
+                            .entry(*k)
+                            .or_insert_with(|| SubNode::new(mesh, k, n, &height));
+                    }
+                    if keys.iter().all(|k| sub_nodes[k].h <= 0.0) {
                         continue; // no polyp over this sub-triangle
                     }
-                    let cols: Vec<Vec<usize>> = keys
-                        .iter()
-                        .map(|k| {
-                            if !columns.contains_key(k) {
-                                let p = position(mesh, k);
-                                let col =
-                                    new_column(mesh, k, p, height(p[0], p[2]), n, layers, &fixed);
-                                columns.insert(*k, col);
-                            }
-                            columns[k].clone()
-                        })
-                        .collect();
+                    for k in &keys {
+                        if !columns.contains_key(k) {
+                            let col = new_column(mesh, &sub_nodes[k], layers, &fixed);
+                            columns.insert(*k, col);
+                        }
+                    }
                     // The vertex-index rule on the base nodes.
                     let mut order = [0, 1, 2];
-                    order.sort_unstable_by_key(|&k| cols[k][0]);
-                    stack_prism(mesh, order.map(|k| &cols[k]), layers);
+                    order.sort_unstable_by_key(|&i| columns[&keys[i]][0]);
+                    stack_prism(mesh, order.map(|i| &columns[&keys[i]]), layers);
                 }
             }
         }
@@ -99,42 +88,63 @@ pub fn attach_polyp_3d_tied(
     mesh.tets.len() - before
 }
 
-/// The node column of sub-node `key` at `p` with polyp height `h`: its base (the
-/// fold node itself, or a new node tied to the face) and `layers` nodes above
-/// (none where h = 0: the column repeats the base, closing the stacks on the rim).
-fn new_column(
-    mesh: &mut TetMesh,
-    key: &SubKey,
+/// A sub-node of the subdivided faces: the fold nodes it interpolates with
+/// their weights (w/n), its position and the polyp's height there.
+struct SubNode {
+    masters: Vec<(usize, f64)>,
     p: [f64; 3],
     h: f64,
-    n: usize,
+}
+
+impl SubNode {
+    fn new(mesh: &TetMesh, key: &SubKey, n: usize, height: impl Fn(f64, f64) -> f64) -> Self {
+        let masters: Vec<(usize, f64)> = key
+            .iter()
+            .filter(|(_, w)| *w > 0)
+            .map(|&(node, w)| (node, w as f64 / n as f64))
+            .collect();
+        let mut p = [0.0; 3];
+        for &(node, w) in &masters {
+            for (pc, xc) in p.iter_mut().zip(mesh.nodes[node]) {
+                *pc += w * xc;
+            }
+        }
+        Self {
+            h: height(p[0], p[2]),
+            masters,
+            p,
+        }
+    }
+}
+
+/// The node column of sub-node `s`: its base (the fold node itself, or a new
+/// node tied to the face) and `layers` nodes above (none where h = 0: the
+/// column repeats the base, closing the stacks on the rim).
+fn new_column(
+    mesh: &mut TetMesh,
+    s: &SubNode,
     layers: usize,
     fixed: &HashSet<usize>,
 ) -> Vec<usize> {
-    let masters: Vec<(usize, f64)> = key
-        .iter()
-        .filter(|(_, w)| *w > 0)
-        .map(|&(node, w)| (node, w as f64 / n as f64))
-        .collect();
-    let base = if masters.len() == 1 {
-        masters[0].0
+    let base = if s.masters.len() == 1 {
+        s.masters[0].0
     } else {
-        mesh.nodes.push(p);
+        mesh.nodes.push(s.p);
         let node = mesh.nodes.len() - 1;
         mesh.ties.push(Tie {
             node,
-            masters: masters.clone(),
+            masters: s.masters.clone(),
         });
         node
     };
-    let on_wall = masters.iter().all(|(m, _)| fixed.contains(m));
+    let on_wall = s.masters.iter().all(|(m, _)| fixed.contains(m));
+    let [x, y, z] = s.p;
     (0..=layers)
         .map(|k| {
-            if k == 0 || h <= 0.0 {
+            if k == 0 || s.h <= 0.0 {
                 return base;
             }
-            mesh.nodes
-                .push([p[0], p[1] - h * k as f64 / layers as f64, p[2]]);
+            mesh.nodes.push([x, y - s.h * k as f64 / layers as f64, z]);
             if on_wall {
                 mesh.fixed_nodes.push(mesh.nodes.len() - 1);
             }
