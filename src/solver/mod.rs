@@ -6,6 +6,7 @@ mod modal;
 mod modal_newmark;
 mod newmark;
 mod ordering;
+mod tridiagonal;
 
 pub use cholesky::{CholeskyError, SparseCholesky};
 pub use modal::{

@@ -8,6 +8,7 @@
 //!   L⁻¹ K L⁻ᵀ y = λ y (faer's self-adjoint eigendecomposition), φ = L⁻ᵀ y:
 //!   for small problems and as the cross-check of the sparse path.
 
+use super::tridiagonal::{dense_tridiagonal, tridiagonal_eigen};
 use super::{CholeskyError, SparseCholesky};
 use crate::assembly::SymMatrix;
 use faer::linalg::triangular_solve::{
@@ -88,6 +89,17 @@ fn norm_1(a: &SymMatrix) -> f64 {
 /// ‖Kφ − λMφ‖/‖Kφ‖ it does not grow with the condition number of K (a
 /// slender beam's axial/bending stiffness ratio).
 pub fn backward_error(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) -> f64 {
+    backward_error_normed(k, m, [norm_1(k), norm_1(m)], lambda, phi)
+}
+
+/// As `backward_error`, with ‖K‖₁ and ‖M‖₁ given (computed once for many pairs).
+fn backward_error_normed(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    [norm_k, norm_m]: [f64; 2],
+    lambda: f64,
+    phi: &[f64],
+) -> f64 {
     let (mut kp, mut mp) = (vec![0.0; phi.len()], vec![0.0; phi.len()]);
     k.mul_add(phi, 1.0, &mut kp);
     m.mul_add(phi, 1.0, &mut mp);
@@ -97,7 +109,7 @@ pub fn backward_error(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) ->
         .map(|(a, b)| (a - lambda * b).abs())
         .sum();
     let x: f64 = phi.iter().map(|v| v.abs()).sum();
-    r / ((norm_1(k) + lambda.abs() * norm_1(m)) * x).max(f64::MIN_POSITIVE)
+    r / ((norm_k + lambda.abs() * norm_m) * x).max(f64::MIN_POSITIVE)
 }
 
 /// Lowest `count` modes by dense generalized eigendecomposition.
@@ -190,46 +202,69 @@ fn check_every(count: usize) -> usize {
 }
 
 /// Ritz pairs (λ, vector) of the wanted `count` modes from the tridiagonal
-/// T = tridiag(β, α, β) and the basis `q`, with the Lanczos residual estimate
-/// |β_last s_last,i| / |θ_i| of each.
+/// T = tridiag(β, α, β) and the basis `q` (the Krylov vectors one after the
+/// other, column-major n × s), with the Lanczos residual estimate
+/// |β_last s_last,i| / |θ_i| of each. The test needs only the eigenvalues of T
+/// and their eigenvectors' last components (`tridiagonal_eigen`, O(s²)); the
+/// vectors, when asked, from a dense eigendecomposition of T and one product Q S.
 fn ritz(
     alpha: &[f64],
     beta: &[f64],
-    q: &[Vec<f64>],
+    q: &[f64],
     count: usize,
     shift: f64,
     with_vectors: bool,
 ) -> (Vec<f64>, Vec<Vec<f64>>, f64) {
     let s = alpha.len();
-    let t = nalgebra::DMatrix::from_fn(s, s, |i, j| {
-        if i == j {
-            alpha[i]
-        } else if i + 1 == j {
-            beta[i]
-        } else if j + 1 == i {
-            beta[j]
-        } else {
-            0.0
-        }
-    });
-    let eig = t.symmetric_eigen();
-    let mut order: Vec<usize> = (0..s).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a])); // largest θ first
     let b_last = if beta.len() >= s { beta[s - 1] } else { 0.0 };
-    let (mut lambdas, mut vectors, mut estimate) = (Vec::new(), Vec::new(), 0.0f64);
-    for &i in order.iter().take(count) {
-        let theta = eig.eigenvalues[i];
-        estimate = estimate.max((b_last * eig.eigenvectors[(s - 1, i)]).abs() / theta.abs());
-        lambdas.push(shift + 1.0 / theta);
-        if with_vectors {
-            let mut x = vec![0.0; q[0].len()];
-            for (c, qc) in q.iter().enumerate().take(s) {
-                let sc = eig.eigenvectors[(c, i)];
-                x.iter_mut().zip(qc).for_each(|(xi, qi)| *xi += sc * qi);
+    // θ, the last row of T's eigenvector matrix, and (with vectors) all of it.
+    // θ, the last row of T's eigenvector matrix, and (with vectors) all of it.
+    let (theta, last_row, u) = if with_vectors {
+        // nalgebra's QR iteration: its eigenvectors of the clustered small θ
+        // (the highest of 400 3D modes) are accurate enough for a backward
+        // error of 1e-12; faer's divide-and-conquer ones were not (4e-11).
+        let t = dense_tridiagonal(alpha, &beta[..s - 1]);
+        let eig = t.symmetric_eigen();
+        let theta: Vec<f64> = eig.eigenvalues.iter().copied().collect();
+        let last_row = (0..s).map(|i| eig.eigenvectors[(s - 1, i)]).collect();
+        (theta, last_row, Some(eig.eigenvectors))
+    } else {
+        let (theta, mut z) = tridiagonal_eigen(alpha, &beta[..s - 1], &[s - 1])
+            .expect("QL converges on a symmetric tridiagonal");
+        (theta, z.swap_remove(0), None)
+    };
+    let mut order: Vec<usize> = (0..s).collect();
+    order.sort_by(|&a, &b| theta[b].total_cmp(&theta[a])); // largest θ first
+    let wanted: Vec<usize> = order.into_iter().take(count).collect();
+    let estimate = wanted
+        .iter()
+        .map(|&i| (b_last * last_row[i]).abs() / theta[i].abs())
+        .fold(0.0f64, f64::max);
+    let lambdas = wanted.iter().map(|&i| shift + 1.0 / theta[i]).collect();
+    let vectors = match u {
+        Some(u) => {
+            let n = q.len() / s.max(1);
+            // x_i = Σ_c u_ci q_c, summed in the order of c as before (the same
+            // vectors to the bit), a block of rows at a time so that the block
+            // of every q_c stays in cache across all wanted i.
+            let mut x = vec![vec![0.0; n]; wanted.len()];
+            const ROWS: usize = 128;
+            for r0 in (0..n).step_by(ROWS) {
+                let r1 = (r0 + ROWS).min(n);
+                for (xi, &i) in x.iter_mut().zip(&wanted) {
+                    let xb = &mut xi[r0..r1];
+                    for (c, qc) in q.chunks_exact(n).enumerate().take(s) {
+                        let sc = u[(c, i)];
+                        xb.iter_mut()
+                            .zip(&qc[r0..r1])
+                            .for_each(|(xv, qv)| *xv += sc * qv);
+                    }
+                }
             }
-            vectors.push(x);
+            x
         }
-    }
+        None => Vec::new(),
+    };
     (lambdas, vectors, estimate)
 }
 
@@ -272,19 +307,22 @@ fn lanczos_grow(
     v.iter_mut().for_each(|x| *x /= norm);
     mv.iter_mut().for_each(|x| *x /= norm);
 
-    let (mut q, mut mq) = (vec![v], vec![mv]);
+    // The basis q_0, q_1, … and M q_0, M q_1, … one after the other (n each).
+    let (mut q, mut mq) = (v, mv);
     let (mut alpha, mut beta) = (Vec::<f64>::new(), Vec::<f64>::new());
     let mut worst = f64::INFINITY;
+    let norms = [norm_1(k), norm_1(m)];
     loop {
         let j = alpha.len();
-        let mut w = mq[j].clone();
+        let mq_j = &mq[j * n..(j + 1) * n];
+        let mut w = mq_j.to_vec();
         factor.solve_in_place(&mut w, work);
-        let a = dot(&w, &mq[j]);
+        let a = dot(&w, mq_j);
         alpha.push(a);
         // Full reorthogonalisation against the whole basis, twice ("twice is enough");
         // it also removes the α q_j and β q_{j−1} components of the three-term recurrence.
         for _ in 0..2 {
-            for (qi, mqi) in q.iter().zip(&mq) {
+            for (qi, mqi) in q.chunks_exact(n).zip(mq.chunks_exact(n)) {
                 let c = dot(&w, mqi);
                 w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
             }
@@ -294,8 +332,9 @@ fn lanczos_grow(
         let invariant = b <= 1e-14 * a.abs();
         let size = alpha.len();
         // Beyond the old limit the checks thin out geometrically (every size/8
-        // steps), so that their O(size³) stays a fraction of the whole; below
-        // it they are as before (the same Krylov sizes, the same modes).
+        // steps); they did so when each cost a dense O(size³) eigensolve, and
+        // stay so (now O(size²)) because the Krylov size a basis stops at
+        // decides its vectors to the bit, and with them every reduced run.
         let every = if size > MAX_KRYLOV {
             check_every(count).max(size / 8)
         } else {
@@ -311,7 +350,7 @@ fn lanczos_grow(
                 worst = lambdas
                     .iter()
                     .zip(&vectors)
-                    .map(|(&l, x)| backward_error(k, m, l, x))
+                    .map(|(&l, x)| backward_error_normed(k, m, norms, l, x))
                     .fold(0.0, f64::max);
                 if worst <= TOLERANCE {
                     return Ok(Modes {
@@ -332,8 +371,8 @@ fn lanczos_grow(
             });
         }
         beta.push(b);
-        q.push(w.iter().map(|x| x / b).collect());
-        mq.push(mw.iter().map(|x| x / b).collect());
+        q.extend(w.iter().map(|x| x / b));
+        mq.extend(mw.iter().map(|x| x / b));
     }
 }
 

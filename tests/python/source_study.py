@@ -6,7 +6,7 @@ plots, summary JSON). Usage:
 
     python tests/python/source_study.py [all|sensitivity|posture|pressure|asymmetry|convergence|
                                          large-deformation|large-deformation-search|
-                                         longitudinal-3d]
+                                         longitudinal-3d|fibre-modulus-3d|poisson]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -14,6 +14,7 @@ import argparse
 import concurrent.futures as cf
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -226,6 +227,59 @@ def longitudinal_3d():
     return run_cases(cases, 'longitudinal_3d', stop=0.4, window=0.2)
 
 
+# The layers' fibre laws (Titze & Story 2002, Table I, eq. 6; src/material/fibre_law.rs):
+# the ligament law for cover and ligament, the TA muscle's for the body, and the
+# body's active stress (eq. 8, σ_m 105 kPa, ε_m 0.4, b 1.07) at the default activation.
+LIGAMENT_LAW = {'sigma_0': 400.0, 'sigma_2': 1393.0, 'eps_1': -0.5, 'eps_2': 0.0, 'b': 17.0}
+BODY_LAW = {'sigma_0': 1000.0, 'sigma_2': 1500.0, 'eps_1': -0.5, 'eps_2': -0.05, 'b': 6.5}
+E_P = {'cover': 1100.0, 'ligament': 1700.0, 'body': 5000.0}
+
+
+def fibre_tangent(law, eps):
+    """dσ/dε of a passive fibre law at the strain eps [Pa]."""
+    t = -law['sigma_0'] / law['eps_1'] if eps >= law['eps_1'] else 0.0
+    if eps > law['eps_2']:
+        t += law['sigma_2'] * law['b'] * (math.exp(law['b'] * (eps - law['eps_2'])) - 1.0)
+    return t
+
+
+def active_tangent(activation, eps):
+    d = eps - 0.4
+    return -2.0 * activation * 105e3 * 1.07 * d if 1.0 - 1.07 * d * d > 0.0 else 0.0
+
+
+def fibre_moduli(eps, activation=0.01):
+    """E_z of each layer as the matrix's E_p plus the tangent of its fibre law at the
+    posture strain eps: the incremental longitudinal modulus of a fibre-reinforced
+    layer, instead of the fixed E_z ≈ 20 E_p."""
+    return {'cover.E_z': E_P['cover'] + fibre_tangent(LIGAMENT_LAW, eps),
+            'ligament.E_z': E_P['ligament'] + fibre_tangent(LIGAMENT_LAW, eps),
+            'body.E_z': E_P['body'] + fibre_tangent(BODY_LAW, eps) + active_tangent(activation, eps)}
+
+
+def fibre_modulus_3d():
+    """The 3D fold (as longitudinal-3d) with E_z following the fibre laws' tangent over
+    the posture: 800 Pa, elongation −0.04 (default) … 0.2; about 20 minutes."""
+    cases = [({'model': '3D', 'elongation': e, **fibre_moduli(e)}, dict(THREE_D, elongation=e, **fibre_moduli(e)), 800.0)
+             for e in (-0.04, 0.05, 0.1, 0.2)]
+    return run_cases(cases, 'fibre_modulus_3d', stop=0.4, window=0.2)
+
+
+def poisson():
+    """The 2D section with the in-plane Poisson ratio ν_p = 0.9 in every layer (Zhang's
+    continuum models; README, Calibration): the stiffness scaled, linear and with the
+    large-strain law; about 3 minutes."""
+    nu = {f'{layer}.nu_p': 0.9 for layer in E_P}
+    cases = [({'nu_p': 'default', 'E_p_scale': 1.0, 'large_deformation': False}, {}, 800.0)]
+    for large in (False, True):
+        for f in ((0.35, 0.5, 0.7, 1.0) if large else (0.5, 0.7, 1.0, 1.4, 2.0)):
+            s = dict(nu, **{f'{layer}.E_p': v * f for layer, v in E_P.items()})
+            if large:
+                s['large_deformation'] = 'true'
+            cases.append(({'nu_p': 0.9, 'E_p_scale': f, 'large_deformation': large}, s, 800.0))
+    return run_cases(cases, 'poisson')
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
@@ -234,12 +288,12 @@ def main():
     parts = {'sensitivity': sensitivity, 'posture': posture, 'pressure': pressure,
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,
              'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
-             'longitudinal-3d': longitudinal_3d}
+             'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
                if k not in ('report', 'large-deformation', 'large-deformation-search',
-                            'longitudinal-3d')}
+                            'longitudinal-3d', 'fibre-modulus-3d', 'poisson')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()
