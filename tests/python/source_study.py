@@ -6,7 +6,8 @@ plots, summary JSON). Usage:
 
     python tests/python/source_study.py [all|sensitivity|posture|pressure|asymmetry|convergence|
                                          large-deformation|large-deformation-search|
-                                         longitudinal-3d|fibre-modulus-3d|poisson]
+                                         longitudinal-3d|fibre-modulus-3d|poisson|
+                                         large-deformation-posture]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -265,6 +266,16 @@ def fibre_modulus_3d():
     return run_cases(cases, 'fibre_modulus_3d', stop=0.4, window=0.2)
 
 
+def large_deformation_posture():
+    """The posture sweep of the large-strain section (elongation −0.3 … 0.3, 800 Pa):
+    about 3 minutes."""
+    cases = [({'elongation': e, 'large_deformation': True}, {'large_deformation': 'true', 'elongation': e}, 800.0)
+             for e in (-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3)]
+    rows = run_cases(cases, 'large_deformation_posture')
+    plot_sweep(rows, 'elongation', 'large_deformation_posture', 'elongation (strain), large-strain law')
+    return rows
+
+
 def poisson():
     """The 2D section with the in-plane Poisson ratio ν_p = 0.9 in every layer (Zhang's
     continuum models; README, Calibration): the stiffness scaled, linear and with the
@@ -288,12 +299,14 @@ def main():
     parts = {'sensitivity': sensitivity, 'posture': posture, 'pressure': pressure,
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,
              'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
-             'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson}
+             'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson,
+             'large-deformation-posture': large_deformation_posture}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
                if k not in ('report', 'large-deformation', 'large-deformation-search',
-                            'longitudinal-3d', 'fibre-modulus-3d', 'poisson')}
+                            'longitudinal-3d', 'fibre-modulus-3d', 'poisson',
+                            'large-deformation-posture')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()
