@@ -128,6 +128,30 @@ impl FlowSolution {
     }
 }
 
+impl FlowSolution {
+    /// The mean pressure [Pa] on the medial segment from x = `xa` to `xb`, continuous
+    /// as the separation point (or the closure) crosses it: the pressure of the part
+    /// upstream of separation, at that part's midpoint, weighted by its share of the
+    /// segment, and P_down over the rest. A segment that separation does not cross
+    /// gets `pressure_near` at its midpoint, as the midpoint rule does; the midpoint
+    /// rule alone jumps by P − P_down where separation passes a segment's midpoint,
+    /// a jump in the right-hand side a host integrator must step across (Model
+    /// Exchange).
+    pub fn segment_pressure(&self, xa: f64, xb: f64, hint: &mut usize) -> f64 {
+        let (sa, sb) = (self.dir * xa, self.dir * xb);
+        let (lo, hi) = (sa.min(sb), sa.max(sb));
+        if self.s.len() < 2 || hi <= self.s_sep || hi <= lo {
+            return self.pressure_near(0.5 * (xa + xb), hint);
+        }
+        if lo >= self.s_sep {
+            return self.p_down;
+        }
+        let upstream = (self.s_sep - lo) / (hi - lo);
+        let middle = self.dir * 0.5 * (lo + self.s_sep);
+        upstream * self.pressure_near(middle, hint) + (1.0 - upstream) * self.p_down
+    }
+}
+
 /// The positive root q of k q² + R q = ΔP for ΔP > 0 (0 otherwise), in the
 /// cancellation-free form 2ΔP / (R + √(R² + 4kΔP)); its derivative dq/dΔP is
 /// 1/√(R² + 4kΔP).
@@ -382,6 +406,85 @@ mod tests {
         assert_eq!(sol.q, 0.0);
         assert_eq!(sol.pressure_at(1e-3), 800.0);
         assert_eq!(sol.pressure_at(4e-3), 0.0);
+    }
+
+    /// Segment loads off the separation point are the midpoint rule's (bit for bit)
+    /// or P_down; the segment separation crosses is split at it; and as separation
+    /// sweeps across nodes and midpoints the summed load moves continuously, where
+    /// the midpoint rule jumps by (P − P_down) Δx at every midpoint.
+    #[test]
+    fn segment_loads_are_continuous_as_separation_crosses_a_segment() {
+        let p = params(true);
+        let (x, h0) = channel();
+        // Diverging part h = h_min + k (x − 3 mm): separation (h = 1.2 h_min) at
+        // 3 mm + 0.2 h_min / k, swept from 3.02 to 3.18 mm across the node at 3.1 mm.
+        let geometry = |x_sep: f64| -> Vec<f64> {
+            let k = 0.2e-4 / (x_sep - 3e-3);
+            x.iter()
+                .zip(&h0)
+                .map(|(&xi, &hi)| {
+                    if xi <= 3e-3 {
+                        hi
+                    } else {
+                        1e-4 + k * (xi - 3e-3)
+                    }
+                })
+                .collect()
+        };
+        let load = |sol: &FlowSolution, smooth: bool| -> f64 {
+            let mut hint = 0;
+            x.windows(2)
+                .map(|w| {
+                    let pr = if smooth {
+                        sol.segment_pressure(w[0], w[1], &mut hint)
+                    } else {
+                        sol.pressure_near(0.5 * (w[0] + w[1]), &mut hint)
+                    };
+                    pr * (w[1] - w[0])
+                })
+                .sum()
+        };
+        let (mut smooth, mut midpoint) = (Vec::new(), Vec::new());
+        for i in 0..=200 {
+            let target = 3.02e-3 + 0.16e-3 * i as f64 / 200.0;
+            let sol = solved(&p, &x, &geometry(target), 800.0, 0.0, 1e-6);
+            assert!(
+                (sol.x_sep - target).abs() < 1e-9,
+                "{} vs {target}",
+                sol.x_sep
+            );
+            // The split segment by its definition; the others as the midpoint rule.
+            let mut hint = 0;
+            for w in x.windows(2) {
+                let got = sol.segment_pressure(w[0], w[1], &mut hint);
+                let mid = sol.pressure_at(0.5 * (w[0] + w[1]));
+                if w[1] <= sol.x_sep {
+                    assert_eq!(got, mid);
+                } else if w[0] >= sol.x_sep {
+                    assert_eq!(got, sol.p_down);
+                } else {
+                    let f = (sol.x_sep - w[0]) / (w[1] - w[0]);
+                    let want =
+                        f * sol.pressure_at(0.5 * (w[0] + sol.x_sep)) + (1.0 - f) * sol.p_down;
+                    assert!((got - want).abs() < 1e-9 * want.abs().max(1.0));
+                }
+            }
+            smooth.push(load(&sol, true));
+            midpoint.push(load(&sol, false));
+        }
+        let largest_step = |v: &[f64]| {
+            v.windows(2)
+                .map(|w| (w[1] - w[0]).abs())
+                .fold(0.0, f64::max)
+        };
+        let (s, m) = (largest_step(&smooth), largest_step(&midpoint));
+        // A 0.8 µm step of separation moves the split load by about (P − P_down) ·
+        // 0.8 µm; the midpoint rule's jump is (P − P_down) · 0.1 mm.
+        assert!(
+            m > 20.0 * s,
+            "midpoint jump {m} against the split's largest step {s}"
+        );
+        assert!(s < 2e-3, "{s} Pa·m in one step");
     }
 
     #[test]

@@ -139,7 +139,7 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
     fold.medial_at(&vec![0.0; n], 0, 1.0, 0.0, &mut surface);
     let (pressure, weight) = (640.0, 3.5e-3);
     let mut f = vec![0.0; n];
-    fold.add_pressure_forces(&surface, |_| pressure, weight, &mut f);
+    fold.add_pressure_forces(&surface, |_, _| pressure, weight, &mut f);
     let (fx, fy): (f64, f64) = f
         .chunks(2)
         .fold((0.0, 0.0), |(a, b), e| (a + e[0], b + e[1]));
@@ -163,7 +163,7 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
     // ... and a flat segment alone gets exactly p · ℓ · w, normal to it.
     let seg = [[0.0, 1e-4], [2e-4, 1e-4]];
     let mut f = vec![0.0; n];
-    fold.add_pressure_forces(&seg, |_| pressure, weight, &mut f);
+    fold.add_pressure_forces(&seg, |_, _| pressure, weight, &mut f);
     let fy: f64 = f[..4].chunks(2).map(|e| e[1]).sum();
     let fx: f64 = f[..4].chunks(2).map(|e| e[0]).sum();
     assert!((fy - pressure * 2e-4 * weight).abs() < 1e-15 && fx == 0.0);

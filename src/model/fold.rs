@@ -653,13 +653,13 @@ impl Fold {
     pub fn add_pressure_forces(
         &self,
         surface: &[[f64; 2]],
-        mut pressure: impl FnMut(f64) -> f64,
+        mut pressure: impl FnMut(f64, f64) -> f64,
         weight: f64,
         f: &mut [f64],
     ) {
         for k in 0..surface.len() - 1 {
             let (a, b) = (surface[k], surface[k + 1]);
-            let p = pressure(0.5 * (a[0] + b[0]));
+            let p = pressure(a[0], b[0]);
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             // The fold lies at larger y; pressure pushes along the inward normal (−dy, dx)/|ab|.
             let (fx, fy) = (-0.5 * p * weight * dy, 0.5 * p * weight * dx);

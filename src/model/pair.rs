@@ -147,6 +147,9 @@ pub struct VocalFoldPair {
     /// Each fold's lateral shift from the profile, so that the rest gap is `rest_gap` [m].
     y_shift: f64,
     dt_max: f64,
+    /// Segment loads continuous across separation (`FlowSolution::segment_pressure`)
+    /// instead of the midpoint pressure.
+    smooth_separation: bool,
     /// Most internal steps one `advance` may take.
     max_steps: u64,
     blowup_limit: f64,
@@ -333,6 +336,7 @@ impl VocalFoldPair {
             y_shift,
             dt_max: p.dt,
             max_steps: p.max_internal_steps as u64,
+            smooth_separation: p.smooth_separation,
             blowup_limit: 0.5 * profile.depth,
             profile,
             channels: vec![ChannelBuffers::default(); slices.len()],
@@ -418,6 +422,7 @@ impl VocalFoldPair {
     fn compute_forces(&mut self, s: &PairState, inputs: &Inputs) {
         // `flow` leaves the medial surfaces of `s` in `self.surfaces`.
         self.flow(s, inputs);
+        let smooth = self.smooth_separation;
         for side in [LEFT, RIGHT] {
             let fm = &mut self.medial_forces[side];
             fm.fill(0.0);
@@ -429,7 +434,13 @@ impl VocalFoldPair {
                 let r = fold.slice_points(j);
                 fold.add_pressure_forces(
                     &self.surfaces[side][j],
-                    |x| sj.pressure_near(x, &mut hint),
+                    |xa, xb| {
+                        if smooth {
+                            sj.segment_pressure(xa, xb, &mut hint)
+                        } else {
+                            sj.pressure_near(0.5 * (xa + xb), &mut hint)
+                        }
+                    },
                     self.slices.width[j] * self.slices.shape[j],
                     &mut fm[2 * r.start..2 * r.end],
                 );

@@ -51,6 +51,9 @@ pub struct Parameters {
     pub dynamic_tension: bool,
     /// Large deformation in the coronal plane (full-order fold).
     pub large_deformation: bool,
+    /// The medial segment that separation crosses loaded by the part upstream of it
+    /// and P_down (continuous), instead of its midpoint pressure.
+    pub smooth_separation: bool,
     /// Exponential stiffening constant b of the coronal-plane law [-].
     pub strain_stiffening: f64,
     /// Contact penalty per unit area [Pa/m].
@@ -179,6 +182,7 @@ impl Default for Parameters {
             elongation: 0.0,
             dynamic_tension: false,
             large_deformation: false,
+            smooth_separation: false,
             strain_stiffening: 0.0,
             contact_stiffness: 0.0,
             rest_gap: 0.0,
@@ -339,6 +343,7 @@ impl Parameters {
             vr::VISCOUS_LOSS => self.viscous_loss = value,
             vr::DYNAMIC_TENSION => self.dynamic_tension = value,
             vr::LARGE_DEFORMATION => self.large_deformation = value,
+            vr::SMOOTH_SEPARATION => self.smooth_separation = value,
             vr::WAVE_PORTS => self.wave_ports = value,
             vr::LEFT_POLYP => self.polyp_on[LEFT] = value,
             vr::RIGHT_POLYP => self.polyp_on[RIGHT] = value,
@@ -356,6 +361,7 @@ impl Parameters {
             vr::VISCOUS_LOSS => Some(self.viscous_loss),
             vr::DYNAMIC_TENSION => Some(self.dynamic_tension),
             vr::LARGE_DEFORMATION => Some(self.large_deformation),
+            vr::SMOOTH_SEPARATION => Some(self.smooth_separation),
             vr::WAVE_PORTS => Some(self.wave_ports),
             vr::LEFT_POLYP => Some(self.polyp_on[LEFT]),
             vr::RIGHT_POLYP => Some(self.polyp_on[RIGHT]),

@@ -42,12 +42,12 @@ def test_both_interfaces_are_declared_and_the_states_counted(fmu_path):
 PERTURBATIONS = [0, 1, 2, 3]
 
 
-@pytest.fixture(scope='module')
-def cvode_errors(fmu_path):
-    """Relative ME − CS error of F0 and mean flow on the limit cycle, per run."""
+def cvode_against_co_simulation(fmu_path, ks, extra=None):
+    """Relative ME − CS error of F0 and mean flow on the limit cycle, one run per k
+    (p_sub × (1 + k·1e-9)), each against the Co-Simulation run at its own p_sub."""
     out = []
-    for k in PERTURBATIONS:
-        start = {'p_sub': 800.0 * (1 + k * 1e-9)}
+    for k in ks:
+        start = dict(extra or {}, p_sub=800.0 * (1 + k * 1e-9))
         cs = fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
                                start_values=dict(start, reduction=1))
         me = fmpy.simulate_fmu(fmu_path, fmi_type='ModelExchange', solver='CVode', relative_tolerance=1e-4,
@@ -56,6 +56,11 @@ def cvode_errors(fmu_path):
         assert a['cycles'] >= 20 and b['cycles'] >= 20, 'both should phonate'
         out.append({key: b[key] / a[key] - 1 for key in ('F0_Hz', 'mean_flow_cm3_s')})
     return out
+
+
+@pytest.fixture(scope='module')
+def cvode_errors(fmu_path):
+    return cvode_against_co_simulation(fmu_path, PERTURBATIONS)
 
 
 TOLERANCES = [('F0_Hz', 0.01), ('mean_flow_cm3_s', 0.02)]
@@ -154,3 +159,21 @@ def test_the_declared_states_are_the_generator_s():
     script = os.path.join(os.path.dirname(__file__), 'me_states.py')
     r = subprocess.run([sys.executable, script, '--check'], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+# With the segment loads continuous across the separation point (smooth_separation),
+# the right-hand side jumps only where a slice closes, and at rtol 1e-4 the typical
+# run is closer to the Co-Simulation (mean flow within ±0.5 % instead of +1.4 to
+# +1.7 %); single runs can still land on another limit cycle (README, Model
+# Exchange), so the comparison is again the median's.
+@pytest.fixture(scope='module')
+def smooth_cvode_errors(fmu_path):
+    return cvode_against_co_simulation(fmu_path, PERTURBATIONS[:3], {'smooth_separation': True})
+
+
+@pytest.mark.parametrize('key,tol', TOLERANCES)
+def test_with_smooth_separation_cvode_follows_the_co_simulation_in_the_median_run(smooth_cvode_errors, key, tol):
+    errors = [e[key] for e in smooth_cvode_errors]
+    print(f'{key}: ME − CS per run, smooth separation', ' '.join(f'{100 * e:+.2f} %' for e in errors))
+    assert abs(np.median(errors)) <= tol, f'{key}: ME − CS per run {errors}'
+
