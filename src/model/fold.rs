@@ -645,11 +645,13 @@ impl Fold {
         }
     }
 
-    /// Adds the nodal forces of the pressure p(x) on the wetted medial segments
-    /// of one slice (thesis eq. 3.12: p × segment length × width, normal to the
-    /// segment, half to each end node), projected on the generalized DOFs with
-    /// `weight` = slice width × shape value [m], to `f`: the medial nodes'
-    /// (x, y) forces, node-major (2m). `surface` is from `medial_at`.
+    /// Adds the nodal forces of the pressure on the wetted medial segments of one
+    /// slice (thesis eq. 3.12: p × segment length × width, normal to the segment,
+    /// half to each end node), projected on the generalized DOFs with `weight` =
+    /// slice width × shape value [m], to `f`: the medial nodes' (x, y) forces,
+    /// node-major (2m). `surface` is from `medial_at`; `pressure(x_a, x_b)` is the
+    /// mean pressure [Pa] of the segment between those x (its midpoint value, or
+    /// `FlowSolution::segment_pressure`).
     pub fn add_pressure_forces(
         &self,
         surface: &[[f64; 2]],
