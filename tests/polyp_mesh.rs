@@ -31,6 +31,18 @@ fn joined(p: Polyp, intervals: usize, joint: PolypJoint) -> PolypMeshing {
 
 const JOINTS: [PolypJoint; 2] = [PolypJoint::Matched, PolypJoint::Tied];
 
+/// The four faces of a tetrahedron, each's node indices sorted (a face's key).
+fn sorted_faces(tet: &[usize; 4]) -> [[usize; 3]; 4] {
+    [0, 1, 2, 3].map(|skip| {
+        let mut f = [0; 3];
+        for (slot, i) in (0..4).filter(|&i| i != skip).enumerate() {
+            f[slot] = tet[i];
+        }
+        f.sort_unstable();
+        f
+    })
+}
+
 fn polyp_volume(m: &TetMesh) -> f64 {
     (0..m.tets.len())
         .filter(|&t| m.layers[t] == Layer::Polyp)
@@ -103,13 +115,8 @@ fn the_polyp_mesh_conforms_and_stays_in_its_region() {
     // hanging nodes, no gap.
     let mut faces: HashMap<[usize; 3], Vec<Layer>> = HashMap::new();
     for (t, tet) in m.tets.iter().enumerate() {
-        for skip in 0..4 {
-            let mut f: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| tet[i]).collect();
-            f.sort_unstable();
-            faces
-                .entry([f[0], f[1], f[2]])
-                .or_default()
-                .push(m.layers[t]);
+        for f in sorted_faces(tet) {
+            faces.entry(f).or_default().push(m.layers[t]);
         }
     }
     assert!(faces.values().all(|v| v.len() <= 2));
@@ -215,10 +222,8 @@ fn the_tied_polyp_is_watertight_over_its_base_and_its_ties_interpolate_fold_face
             if m.layers[t] != Layer::Polyp {
                 continue;
             }
-            for skip in 0..4 {
-                let mut f: Vec<usize> = (0..4).filter(|&i| i != skip).map(|i| tet[i]).collect();
-                f.sort_unstable();
-                *faces.entry([f[0], f[1], f[2]]).or_default() += 1;
+            for f in sorted_faces(tet) {
+                *faces.entry(f).or_default() += 1;
             }
         }
         assert!(faces.values().all(|&c| c <= 2));
