@@ -126,9 +126,7 @@ impl FlowSolution {
         }
         p
     }
-}
 
-impl FlowSolution {
     /// The mean pressure [Pa] on the medial segment from x = `xa` to `xb`, continuous
     /// as the separation point (or the closure) crosses it: the pressure of the part
     /// upstream of separation, at that part's midpoint, weighted by its share of the

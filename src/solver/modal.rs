@@ -218,7 +218,6 @@ fn ritz(
     let s = alpha.len();
     let b_last = if beta.len() >= s { beta[s - 1] } else { 0.0 };
     // θ, the last row of T's eigenvector matrix, and (with vectors) all of it.
-    // θ, the last row of T's eigenvector matrix, and (with vectors) all of it.
     let (theta, last_row, u) = if with_vectors {
         // nalgebra's QR iteration: its eigenvectors of the clustered small θ
         // (the highest of 400 3D modes) are accurate enough for a backward

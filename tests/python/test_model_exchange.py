@@ -176,4 +176,3 @@ def test_with_smooth_separation_cvode_follows_the_co_simulation_in_the_median_ru
     errors = [e[key] for e in smooth_cvode_errors]
     print(f'{key}: ME − CS per run, smooth separation', ' '.join(f'{100 * e:+.2f} %' for e in errors))
     assert abs(np.median(errors)) <= tol, f'{key}: ME − CS per run {errors}'
-
