@@ -5,28 +5,35 @@
 
 use vocalfold::geometry::{LayerProfile, Polyp};
 use vocalfold::mesh::{PolypJoint, DEFAULT_POLYP_INTERVALS};
-use vocalfold::modal::{fold_modes, ApModel, Dim, ModalPolyp, ModalSpec};
+use vocalfold::modal::{fold_modes, fold_modes_polyp_alphas, ApModel, Dim, ModalPolyp, ModalSpec};
 use vocalfold::model::{Parameters, LEFT};
+use vocalfold::solver::backward_error;
 
-/// ω₁..ω₄ [Hz] of the fold with `polyp` (attached or, `healthy`, only meshed for).
-fn frequencies(polyp: Polyp, healthy: bool) -> Vec<f64> {
+/// The 3D fold with `polyp` (attached or, `healthy`, only meshed for) at
+/// section size `h` and element length `z` [m], `intervals` across the footprint.
+fn spec_with(polyp: Polyp, healthy: bool, h: f64, z: f64, intervals: usize) -> ModalSpec {
     let mut p = Parameters::default();
     p.polyp[LEFT] = polyp;
-    let spec = ModalSpec {
+    ModalSpec {
         dim: Dim::Three,
-        section_size: 4.5e-4,
-        z_size: 1.0e-3,
+        section_size: h,
+        z_size: z,
         materials: p.region_materials(LEFT),
         length: p.posture_length(),
         ap: ApModel::None,
         prestress: p.prestress(LEFT),
         polyp: Some(ModalPolyp {
             polyp,
-            intervals: DEFAULT_POLYP_INTERVALS,
+            intervals,
             attach: !healthy,
             joint: PolypJoint::Matched,
         }),
-    };
+    }
+}
+
+/// ω₁..ω₄ [Hz] of the fold with `polyp` at the modal study's default mesh.
+fn frequencies(polyp: Polyp, healthy: bool) -> Vec<f64> {
+    let spec = spec_with(polyp, healthy, 4.5e-4, 1.0e-3, DEFAULT_POLYP_INTERVALS);
     fold_modes(&LayerProfile::default_profile(), &spec, 4)
         .unwrap()
         .modes
@@ -100,4 +107,53 @@ fn polyp_mass_stiffness_and_position_move_the_frequencies_as_the_thesis_found() 
     );
     // ... and mass outweighs position.
     assert!((soft[0] - heavy[0]).abs() > (shift_wall - shift_mid).abs());
+}
+
+#[test]
+fn a_stiffness_sweep_from_one_factor_gives_the_direct_solutions() {
+    // The factorial's four α_P levels on one mesh: the first solved by
+    // Lanczos, the others by Davidson from its factor (nearby_modes), with
+    // K(α) from two assemblies. Against a direct solve of each level (its own
+    // assembly, factor and Lanczos): two methods, each to a backward error of
+    // 1e-12, so their eigenvalues agree far below any shift a study reports.
+    // A coarse mesh keeps the test short; the order is the study's.
+    let polyp = Polyp::new(1.5e-3, 1.5e-3, 2.5e-3, 0.0);
+    let spec = spec_with(polyp, false, 8e-4, 2.0e-3, 8);
+    let profile = LayerProfile::default_profile();
+    let alphas = [3.0, 4.0, 2.0, 5.0];
+    let sweep = fold_modes_polyp_alphas(&profile, &spec, 4, &alphas).unwrap();
+    assert_eq!(sweep.len(), alphas.len());
+    let mut shifts = Vec::new();
+    for (&alpha, level) in alphas.iter().zip(&sweep) {
+        let direct_spec = spec_with(Polyp { alpha, ..polyp }, false, 8e-4, 2.0e-3, 8);
+        let direct = fold_modes(&profile, &direct_spec, 4).unwrap();
+        for (i, (&ls, &ld)) in level
+            .modes
+            .eigenvalues
+            .iter()
+            .zip(&direct.modes.eigenvalues)
+            .enumerate()
+        {
+            assert!(
+                ((ls - ld) / ld).abs() < 1e-9,
+                "α_P = {alpha}, mode {}: sweep λ = {ls}, direct λ = {ld}",
+                i + 1
+            );
+        }
+        // The sweep's own pairs pass the solver's backward-error test on K(α)
+        // assembled directly (so the two-assembly K(α) is that K).
+        for (&l, x) in level.modes.eigenvalues.iter().zip(&level.modes.vectors) {
+            let e = backward_error(&direct.k, &direct.m, l, x);
+            assert!(
+                e < 1e-11,
+                "α_P = {alpha}: backward error {e:e} on the direct K"
+            );
+        }
+        shifts.push(direct.modes.eigenvalues[0]);
+    }
+    // The levels differ by more than the agreement above (the test can fail).
+    assert!(
+        ((shifts[3] - shifts[2]) / shifts[2]).abs() > 1e-6,
+        "{shifts:?}"
+    );
 }

@@ -2,9 +2,11 @@
 
 use super::CliResult;
 use crate::assembly::SymMatrix;
+use crate::geometry::Polyp;
 use crate::mesh::{write_tet_vtu, write_vtu, Layer, PolypJoint, VtuField, DEFAULT_POLYP_INTERVALS};
 use crate::modal::{
-    fold_modes, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal, ModalPolyp, ModalSpec,
+    fold_modes, fold_modes_polyp_alphas, plot_mode_outlines, ApModel, Dim, FoldMesh, FoldModal,
+    ModalPolyp, ModalSpec,
 };
 use crate::model::pair::load_profile;
 use crate::model::{Simulation, LEFT};
@@ -57,6 +59,13 @@ pub struct ModalArgs {
     /// Write modes.json only (no VTU, no PNG): for studies of many cases.
     #[arg(long)]
     pub json_only: bool,
+    /// 3D, with a polyp: solve at each of these polyp stiffnesses α_P
+    /// (comma-separated) on the one mesh they share, the first directly, the
+    /// others from its factor and Krylov space (as exact, a fraction of the
+    /// time); writes alpha_sweep.json (one modes.json entry per value) and
+    /// modes.json of the first.
+    #[arg(long, value_delimiter = ',', value_name = "A1,A2,...")]
+    pub polyp_alphas: Vec<f64>,
     /// Instead of one mesh: the convergence study (3D, section sizes 1.2 → 0.23 mm,
     /// z-size twice the section size), written as convergence.csv and convergence.json.
     #[arg(long)]
@@ -142,8 +151,76 @@ pub fn modal(a: &ModalArgs) -> CliResult {
     } else if a.healthy_reference {
         return Err("--healthy-reference needs a polyp to mesh for (--set left.polyp=true)".into());
     }
-    let r = fold_modes(&profile, &spec, a.modes)?;
-    let f = r.modes.frequencies_hz();
+    let results = if a.polyp_alphas.is_empty() {
+        vec![(spec.clone(), fold_modes(&profile, &spec, a.modes)?)]
+    } else {
+        let mp = match (dim, spec.polyp) {
+            (Dim::Three, Some(mp)) if !a.healthy_reference => mp,
+            _ => {
+                return Err(
+                    "--polyp-alphas needs --dim 3 and a polyp (--set left.polyp=true), \
+                            without --healthy-reference"
+                        .into(),
+                )
+            }
+        };
+        let levels = fold_modes_polyp_alphas(&profile, &spec, a.modes, &a.polyp_alphas)?;
+        a.polyp_alphas
+            .iter()
+            .zip(levels)
+            .map(|(&alpha, r)| {
+                let mut s = spec.clone();
+                s.polyp = Some(ModalPolyp {
+                    polyp: Polyp { alpha, ..mp.polyp },
+                    ..mp
+                });
+                (s, r)
+            })
+            .collect()
+    };
+    for (_, r) in &results {
+        print_modes(a, r);
+    }
+    let entries: Vec<serde_json::Value> = results
+        .iter()
+        .map(|(s, r)| modes_json(a, dim, s, r))
+        .collect();
+    if !a.polyp_alphas.is_empty() {
+        std::fs::write(
+            a.out_dir.join("alpha_sweep.json"),
+            serde_json::to_string_pretty(&serde_json::json!({ "cases": entries }))?,
+        )?;
+    }
+    let (_, r) = &results[0];
+    std::fs::write(
+        a.out_dir.join("modes.json"),
+        serde_json::to_string_pretty(&entries[0])?,
+    )?;
+    if a.json_only {
+        println!("wrote {}/modes.json", a.out_dir.display());
+        return Ok(());
+    }
+    write_shapes_vtu(&a.out_dir.join("modes.vtu"), r)?;
+    let shapes: Vec<_> = (0..a.modes.min(4))
+        .map(|i| r.mid_coronal_shape(i))
+        .collect();
+    plot_mode_outlines(&a.out_dir.join("modes.png"), &r.section, &shapes)?;
+    if let Some(dir) = &a.export_matrices {
+        export_matrices(dir, r)?;
+        println!(
+            "wrote K.mtx, M.mtx, nodes.csv, elements.csv, dofs.csv to {}",
+            dir.display()
+        );
+    }
+    println!(
+        "wrote {}/modes.json, modes.vtu, modes.png",
+        a.out_dir.display()
+    );
+    Ok(())
+}
+
+/// The frequencies of one solution, on stdout.
+fn print_modes(a: &ModalArgs, r: &FoldModal) {
     println!(
         "{}D fold, {} DOFs, eigen-solution {:.3} s (assembly {:.3} s)",
         a.dim,
@@ -152,10 +229,15 @@ pub fn modal(a: &ModalArgs) -> CliResult {
         r.assembly_seconds
     );
     println!("mode  frequency [Hz]");
-    for (i, fi) in f.iter().enumerate() {
+    for (i, fi) in r.modes.frequencies_hz().iter().enumerate() {
         println!("{:4}  {:12.3}", i + 1, fi);
     }
-    let json = serde_json::json!({
+}
+
+/// modes.json of one solution `r` of `spec`.
+fn modes_json(a: &ModalArgs, dim: Dim, spec: &ModalSpec, r: &FoldModal) -> serde_json::Value {
+    let f = r.modes.frequencies_hz();
+    serde_json::json!({
         "dim": a.dim,
         "dofs": r.dofs.n_free(),
         "mesh_size_m": a.mesh_size,
@@ -182,32 +264,7 @@ pub fn modal(a: &ModalArgs) -> CliResult {
                 "mass_two_thirds_pi_abc_rho_kg": p.nominal_volume() * p.rho,
             })
         }),
-    });
-    std::fs::write(
-        a.out_dir.join("modes.json"),
-        serde_json::to_string_pretty(&json)?,
-    )?;
-    if a.json_only {
-        println!("wrote {}/modes.json", a.out_dir.display());
-        return Ok(());
-    }
-    write_shapes_vtu(&a.out_dir.join("modes.vtu"), &r)?;
-    let shapes: Vec<_> = (0..a.modes.min(4))
-        .map(|i| r.mid_coronal_shape(i))
-        .collect();
-    plot_mode_outlines(&a.out_dir.join("modes.png"), &r.section, &shapes)?;
-    if let Some(dir) = &a.export_matrices {
-        export_matrices(dir, &r)?;
-        println!(
-            "wrote K.mtx, M.mtx, nodes.csv, elements.csv, dofs.csv to {}",
-            dir.display()
-        );
-    }
-    println!(
-        "wrote {}/modes.json, modes.vtu, modes.png",
-        a.out_dir.display()
-    );
-    Ok(())
+    })
 }
 
 /// The first four 3D frequencies against DOFs, and where they settle within 1 %.

@@ -12,7 +12,9 @@ use crate::assembly::{
 use crate::element::tri3::ZModes;
 use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 use crate::mesh::{fold_section, fold_tets, Layer, PolypJoint, PolypMeshing, TetMesh, TriMesh};
-use crate::solver::{lowest_modes_ordered, nested_dissection, Modes, DENSE_LIMIT};
+use crate::solver::{
+    lanczos_modes_kept, lowest_modes_ordered, nearby_modes, nested_dissection, Modes, DENSE_LIMIT,
+};
 use std::time::Instant;
 
 /// How a 2D section stands in for the fold's anterior–posterior extent.
@@ -70,6 +72,7 @@ pub struct ModalPolyp {
     pub joint: PolypJoint,
 }
 
+#[derive(Clone)]
 pub enum FoldMesh {
     Two(TriMesh),
     Three(TetMesh),
@@ -104,6 +107,138 @@ pub fn fold_modes(
     spec: &ModalSpec,
     count: usize,
 ) -> Result<FoldModal, String> {
+    let system = fold_system(profile, spec)?;
+    let t1 = Instant::now();
+    let ordering = system.ordering();
+    let modes = lowest_modes_ordered(&system.k, &system.m, count, ordering.as_deref())
+        .map_err(|e| e.to_string())?;
+    Ok(system.solved(modes, t1.elapsed().as_secs_f64()))
+}
+
+/// The fold's lowest `count` modes at each polyp stiffness α_P of `alphas` (the
+/// polyp's E = α_P E_L; `spec` must have a polyp), on the one mesh they share:
+/// α_P shapes no mesh and changes no mass. The first level is solved as
+/// `fold_modes` does; the others start from its factor and Krylov space
+/// (`nearby_modes`), each to the same backward error, without a factor of their
+/// own. `solve_seconds` of each is its own eigen-solution; `assembly_seconds`
+/// of the later ones is their stiffness assembly alone.
+pub fn fold_modes_polyp_alphas(
+    profile: &LayerProfile,
+    spec: &ModalSpec,
+    count: usize,
+    alphas: &[f64],
+) -> Result<Vec<FoldModal>, String> {
+    let mp = spec
+        .polyp
+        .filter(|mp| mp.attach)
+        .ok_or("a stiffness sweep needs an attached polyp")?;
+    let spec_at = |alpha: f64| -> Result<ModalSpec, String> {
+        if !(alpha.is_finite() && alpha > 0.0) {
+            return Err(format!("polyp alpha = {alpha} must be > 0"));
+        }
+        let polyp = Polyp { alpha, ..mp.polyp };
+        let mut s = spec.clone();
+        s.materials[Layer::Polyp as usize] =
+            polyp.material(spec.materials[Layer::Ligament as usize].e_z);
+        s.polyp = Some(ModalPolyp { polyp, ..mp });
+        Ok(s)
+    };
+    let Some((&first, rest)) = alphas.split_first() else {
+        return Ok(Vec::new());
+    };
+    let system = fold_system(profile, &spec_at(first)?)?;
+    let t1 = Instant::now();
+    let ordering = system.ordering();
+    let mut kept = lanczos_modes_kept(&system.k, &system.m, count, 0.0, ordering.as_deref())
+        .map_err(|e| e.to_string())?;
+    let first_seconds = t1.elapsed().as_secs_f64();
+    let mut out = Vec::with_capacity(alphas.len());
+    // The polyp's element stiffness is linear in its E (isotropic, ν fixed), so
+    // K(α) = K(α₁) + (α − α₁) K_unit with K_unit from one more assembly: the
+    // later levels need no assembly of their own.
+    let mut unit: Option<(f64, SymMatrix)> = None; // (α₂ − α₁, K(α₂) − K(α₁))
+    for &alpha in rest {
+        let t0 = Instant::now();
+        let k = match &unit {
+            Some((a2, d)) => SymMatrix::combine(&[(1.0, &system.k), ((alpha - first) / a2, d)]),
+            None => {
+                let k = system.stiffness(&spec_at(alpha)?.materials, &spec.prestress);
+                if alpha != first {
+                    let d = SymMatrix::combine(&[(1.0, &k), (-1.0, &system.k)]);
+                    unit = Some((alpha - first, d));
+                }
+                k
+            }
+        };
+        let assembly_seconds = t0.elapsed().as_secs_f64();
+        let t1 = Instant::now();
+        let modes = nearby_modes(&k, &system.m, count, &mut kept).map_err(|e| e.to_string())?;
+        let solve_seconds = t1.elapsed().as_secs_f64();
+        let mut level = system.clone_with_stiffness(k).solved(modes, solve_seconds);
+        level.assembly_seconds = assembly_seconds;
+        out.push(level);
+    }
+    out.insert(0, system.solved(kept.modes, first_seconds));
+    Ok(out)
+}
+
+/// A meshed and assembled fold, before its eigen-solution.
+#[derive(Clone)]
+struct FoldSystem {
+    mesh: FoldMesh,
+    section: TriMesh,
+    dofs: DofMap,
+    k: SymMatrix,
+    m: SymMatrix,
+    length: f64,
+    polyp: Option<PlacedPolyp>,
+    assembly_seconds: f64,
+}
+
+impl FoldSystem {
+    /// 3D on the sparse path: nested dissection from the geometry, offered to the
+    /// Cholesky analysis (which keeps it if it fills less than AMD).
+    fn ordering(&self) -> Option<Vec<usize>> {
+        match &self.mesh {
+            FoldMesh::Three(t) if self.k.n() > DENSE_LIMIT => {
+                Some(nested_dissection(&t.nodes, &self.dofs, &self.k))
+            }
+            _ => None,
+        }
+    }
+
+    /// K with `materials` on this system's mesh (3D: the tied assembly; the
+    /// DOFs and the pattern are this system's).
+    fn stiffness(&self, materials: &RegionMaterials, prestress: &[f64; 3]) -> SymMatrix {
+        let FoldMesh::Three(tets) = &self.mesh else {
+            unreachable!("the stiffness sweep is 3D (fold_modes_polyp_alphas checks)")
+        };
+        let (_, fm) = tet_matrices_tied(tets, materials);
+        fm.stiffness_with_prestress(prestress)
+    }
+
+    fn clone_with_stiffness(&self, k: SymMatrix) -> FoldSystem {
+        FoldSystem { k, ..self.clone() }
+    }
+
+    fn solved(self, modes: Modes, solve_seconds: f64) -> FoldModal {
+        FoldModal {
+            mesh: self.mesh,
+            section: self.section,
+            dofs: self.dofs,
+            k: self.k,
+            m: self.m,
+            modes,
+            length: self.length,
+            polyp: self.polyp,
+            assembly_seconds: self.assembly_seconds,
+            solve_seconds,
+        }
+    }
+}
+
+/// Meshes and assembles the fold of `spec`.
+fn fold_system(profile: &LayerProfile, spec: &ModalSpec) -> Result<FoldSystem, String> {
     let t0 = Instant::now();
     let polyp = spec
         .polyp
@@ -168,27 +303,15 @@ pub fn fold_modes(
     };
     let k = fm.stiffness_with_prestress(&spec.prestress);
     let m = fm.m;
-    let assembly_seconds = t0.elapsed().as_secs_f64();
-    let t1 = Instant::now();
-    // 3D on the sparse path: nested dissection from the geometry, if it fills less than AMD.
-    let ordering = match &mesh {
-        FoldMesh::Three(t) if k.n() > DENSE_LIMIT => Some(nested_dissection(&t.nodes, &dofs, &k)),
-        _ => None,
-    };
-    let modes =
-        lowest_modes_ordered(&k, &m, count, ordering.as_deref()).map_err(|e| e.to_string())?;
-    let solve_seconds = t1.elapsed().as_secs_f64();
-    Ok(FoldModal {
+    Ok(FoldSystem {
         mesh,
         section,
         dofs,
         k,
         m,
-        modes,
         length: spec.length,
         polyp: polyp.map(|pm| pm.placed),
-        assembly_seconds,
-        solve_seconds,
+        assembly_seconds: t0.elapsed().as_secs_f64(),
     })
 }
 

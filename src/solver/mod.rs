@@ -4,16 +4,18 @@ mod cholesky;
 pub mod dense;
 mod modal;
 mod modal_newmark;
+mod nearby_modes;
 mod newmark;
 mod ordering;
 mod tridiagonal;
 
 pub use cholesky::{CholeskyError, SparseCholesky};
 pub use modal::{
-    backward_error, dense_modes, lanczos_modes, lanczos_modes_ordered, lowest_modes,
-    lowest_modes_ordered, ModalError, Modes, DENSE_LIMIT,
+    backward_error, dense_modes, lanczos_modes, lanczos_modes_kept, lanczos_modes_ordered,
+    lowest_modes, lowest_modes_ordered, KeptLanczos, ModalError, Modes, DENSE_LIMIT,
 };
 pub use modal_newmark::ModalNewmark;
+pub use nearby_modes::nearby_modes;
 pub use newmark::{Newmark, NewmarkError, NewmarkState, Rayleigh};
 pub use ordering::nested_dissection;
 

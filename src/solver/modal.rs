@@ -66,12 +66,12 @@ impl fmt::Display for ModalError {
 }
 impl std::error::Error for ModalError {}
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// Largest absolute column sum ‖A‖₁.
-fn norm_1(a: &SymMatrix) -> f64 {
+pub(super) fn norm_1(a: &SymMatrix) -> f64 {
     let sym = a.mat.symbolic();
     let (ptr, vals) = (sym.col_ptr(), a.values());
     (0..a.n())
@@ -93,21 +93,28 @@ pub fn backward_error(k: &SymMatrix, m: &SymMatrix, lambda: f64, phi: &[f64]) ->
 }
 
 /// As `backward_error`, with ‖K‖₁ and ‖M‖₁ given (computed once for many pairs).
-fn backward_error_normed(
+pub(super) fn backward_error_normed(
     k: &SymMatrix,
     m: &SymMatrix,
-    [norm_k, norm_m]: [f64; 2],
+    norms: [f64; 2],
     lambda: f64,
     phi: &[f64],
 ) -> f64 {
     let (mut kp, mut mp) = (vec![0.0; phi.len()], vec![0.0; phi.len()]);
     k.mul_add(phi, 1.0, &mut kp);
     m.mul_add(phi, 1.0, &mut mp);
-    let r: f64 = kp
-        .iter()
-        .zip(&mp)
-        .map(|(a, b)| (a - lambda * b).abs())
-        .sum();
+    let r: Vec<f64> = kp.iter().zip(&mp).map(|(a, b)| a - lambda * b).collect();
+    backward_error_of_residual(norms, lambda, phi, &r)
+}
+
+/// The backward error of (λ, φ) from its residual r = K φ − λ M φ.
+pub(super) fn backward_error_of_residual(
+    [norm_k, norm_m]: [f64; 2],
+    lambda: f64,
+    phi: &[f64],
+    r: &[f64],
+) -> f64 {
+    let r: f64 = r.iter().map(|v| v.abs()).sum();
     let x: f64 = phi.iter().map(|v| v.abs()).sum();
     r / ((norm_k + lambda.abs() * norm_m) * x).max(f64::MIN_POSITIVE)
 }
@@ -144,7 +151,7 @@ pub fn dense_modes(k: &SymMatrix, m: &SymMatrix, count: usize) -> Result<Modes, 
 }
 
 /// Backward error below which a Ritz pair counts as converged.
-const TOLERANCE: f64 = 1e-12;
+pub(super) const TOLERANCE: f64 = 1e-12;
 /// Largest Krylov space tried, or three times the modes asked if larger (a
 /// reduced 3D basis of 400 modes needs more than 800: the 3D fold's spectrum
 /// is dense, its 160th mode at 580 Hz).
@@ -175,6 +182,32 @@ pub fn lanczos_modes_ordered(
     shift: f64,
     ordering: Option<&[usize]>,
 ) -> Result<Modes, ModalError> {
+    lanczos_modes_kept(k, m, count, shift, ordering).map(|kept| kept.modes)
+}
+
+/// A shift-invert Lanczos solution kept with what made it, the factor of
+/// K − σM, for nearby problems: the same M and a K changed a little (a polyp's
+/// stiffness on the same mesh), solved from it without a factor of their own
+/// (`nearby_modes`, which keeps each problem's Ritz vectors here for the next).
+pub struct KeptLanczos {
+    pub modes: Modes,
+    pub(super) factor: SparseCholesky,
+    /// The start of the next nearby problem's space (n entries a vector, one
+    /// after the other), and M times it when known (else empty).
+    pub(super) basis: Vec<f64>,
+    pub(super) m_basis: Vec<f64>,
+    /// The Ritz vectors of every problem solved from it so far, newest first.
+    pub(super) kept_pairs: Vec<f64>,
+}
+
+/// As `lanczos_modes_ordered`, keeping the factor.
+pub fn lanczos_modes_kept(
+    k: &SymMatrix,
+    m: &SymMatrix,
+    count: usize,
+    shift: f64,
+    ordering: Option<&[usize]>,
+) -> Result<KeptLanczos, ModalError> {
     let n = k.n();
     if count > n {
         return Err(ModalError::TooManyModes { asked: count, n });
@@ -190,7 +223,16 @@ pub fn lanczos_modes_ordered(
     )
     .map_err(ModalError::Factor)?;
     let mut work = factor.workspace();
-    lanczos_grow(k, m, &factor, &mut work, count, shift)
+    let modes = lanczos_grow(k, m, &factor, &mut work, count, shift)?;
+    let basis: Vec<f64> = modes.vectors.concat();
+    let kept_pairs = basis.clone();
+    Ok(KeptLanczos {
+        modes,
+        factor,
+        basis,
+        m_basis: Vec::new(),
+        kept_pairs,
+    })
 }
 
 /// Steps between convergence checks of the growing Krylov space: every second

@@ -8,9 +8,14 @@ Dask:
 NAME is one of l16, mass-stiffness, mass-position, aspect, factorial (3D modal)
 and pitch-intensity (2D co-simulations of the pair). The unit of work is one
 `vocalfold modal` run of the 3D fold or one `vocalfold simulate` run of the
-pair (the CLI, built by `cargo build --release`); each finished case is stored as
-`cases/<id>.json` the moment it arrives, so an interrupted study resumes where
-it stopped and a worker that dies loses only the case it was running (Dask
+pair (the CLI, built by `cargo build --release`). Polyp cases that differ only
+in the polyp's stiffness α_P share one mesh, so they are one task: one
+`vocalfold modal --polyp-alphas` run that solves the first directly and the
+others from its factor (`src/solver/nearby_modes.rs`), to the same backward
+error. Each finished case is stored as `cases/<id>.json` the moment its task
+returns, so an interrupted study resumes where it stopped (a task is rerun
+whole if any of its cases is missing, so that its numbers never depend on the
+interruption) and a worker that dies loses only the task it was running (Dask
 reschedules it). Without --scheduler a LocalCluster of --workers processes
 (one thread each) is started. Results: table.csv (every case, inputs and
 outputs, with the shift against its healthy reference), metadata.json
@@ -54,6 +59,45 @@ def run_case(case, mesh):
     if case.get('kind') == 'simulate':
         return run_simulation(case, mesh)
     return run_modal(case, mesh)
+
+
+def run_task(task, mesh):
+    """One task: a list of cases; more than one only for polyp cases on one
+    mesh that differ in α_P alone (`tasks`). Returns their rows."""
+    if len(task) == 1:
+        return [run_case(task[0], mesh)]
+    return run_modal_sweep(task, mesh)
+
+
+def _mesh_key(case):
+    """What shapes a modal case's mesh and everything but the polyp's stiffness."""
+    return tuple(sorted((k, repr(v)) for k, v in case.items() if k not in ('id', 'alpha')))
+
+
+def _sweep_order(alphas):
+    """The middle level first (solved directly), then the rest by distance from
+    it, the higher of two equally far first: [2, 3, 4, 5] -> [3, 4, 2, 5]. Each
+    later level starts from every level before it, so the middle one serves all."""
+    levels = sorted(alphas)
+    ref = levels[(len(levels) - 1) // 2]
+    return sorted(levels, key=lambda a: (abs(a - ref), -a))
+
+
+def tasks(cases):
+    """The cases grouped into tasks, in the order of their first case."""
+    groups = {}
+    for c in cases:
+        sweepable = c.get('kind') != 'simulate' and not c.get('healthy') and 'alpha' in c
+        key = _mesh_key(c) if sweepable else ('single', c['id'])
+        groups.setdefault(key, []).append(c)
+    out = []
+    for group in groups.values():
+        by_alpha = {c['alpha']: c for c in group} if len(group) > 1 else None
+        if by_alpha is None or len(by_alpha) != len(group):
+            out.extend([c] for c in group)
+        else:
+            out.append([by_alpha[a] for a in _sweep_order(list(by_alpha))])
+    return out
 
 
 SIM_STOP, SIM_WINDOW = 0.3, 0.15  # s: run length, and the measured tail
@@ -119,6 +163,13 @@ def run_modal(case, mesh):
         if r.returncode != 0:
             raise RuntimeError(f"case {case['id']}: vocalfold modal failed: {r.stderr.strip()}")
         d = json.loads(Path(out, 'modes.json').read_text())
+    row = modal_row(case, d)
+    row['seconds'] = seconds
+    return row
+
+
+def modal_row(case, d):
+    """A case's row from its modes.json entry `d`."""
     row = {k: v for k, v in case.items()}
     for i, f in enumerate(d['frequencies_hz'][:N_MODES]):
         row[f'f{i + 1}_hz'] = f
@@ -126,9 +177,34 @@ def run_modal(case, mesh):
     row['mass_kg'] = None if case.get('healthy') else p['mass_mesh_kg']
     row['mass_exact_kg'] = None if case.get('healthy') else p['mass_exact_kg']
     row['dofs'] = d['dofs']
-    row['seconds'] = seconds
     row['worker_pid'] = os.getpid()
     return row
+
+
+def run_modal_sweep(task, mesh):
+    """Polyp cases on one mesh at several α_P: one `vocalfold modal
+    --polyp-alphas` run; each row's `seconds` is its share of the run's wall time."""
+    alphas = [c['alpha'] for c in task]
+    base = {k: v for k, v in task[0].items() if k != 'alpha'}
+    with tempfile.TemporaryDirectory(prefix='vf-study-') as out:
+        t0 = time.perf_counter()
+        cmd = modal_command(base, mesh) + ['--polyp-alphas', ','.join(repr(a) for a in alphas),
+                                           '--out-dir', out]
+        r = run_cli(cmd)
+        seconds = time.perf_counter() - t0
+        if r.returncode != 0:
+            ids = ', '.join(c['id'] for c in task)
+            raise RuntimeError(f"cases {ids}: vocalfold modal failed: {r.stderr.strip()}")
+        entries = json.loads(Path(out, 'alpha_sweep.json').read_text())['cases']
+    rows = []
+    for case, d in zip(task, entries):
+        if d['polyp']['alpha'] != case['alpha']:
+            raise RuntimeError(f"case {case['id']}: the sweep answered alpha {d['polyp']['alpha']}")
+        row = modal_row(case, d)
+        row['seconds'] = seconds / len(task)
+        row['task_seconds'] = seconds
+        rows.append(row)
+    return rows
 
 
 def identity(mesh):
@@ -162,16 +238,23 @@ def pending(cases, cases_dir, ident):
     return todo
 
 
-def run_serial(cases, mesh, cases_dir, progress, ident):
-    for c in cases:
-        store({**run_case(c, mesh), 'identity': ident}, cases_dir)
-        progress.update(1)
+def pending_tasks(cases, todo):
+    """The tasks of `cases` with a case in `todo`, each whole."""
+    missing = {c['id'] for c in todo}
+    return [t for t in tasks(cases) if any(c['id'] in missing for c in t)]
 
 
-def run_dask(cases, mesh, cases_dir, progress, ident, scheduler=None, workers=2):
+def run_serial(task_list, mesh, cases_dir, progress, ident):
+    for t in task_list:
+        for row in run_task(t, mesh):
+            store({**row, 'identity': ident}, cases_dir)
+        progress.update(len(t))
+
+
+def run_dask(task_list, mesh, cases_dir, progress, ident, scheduler=None, workers=2):
     import cloudpickle
     from dask.distributed import Client, LocalCluster, as_completed
-    # Ship run_case by value, so that a worker needs no copy of this module
+    # Ship run_task by value, so that a worker needs no copy of this module
     # (only the vocalfold executable at the same path).
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
     cloudpickle.register_pickle_by_value(analysis)
@@ -183,25 +266,26 @@ def run_dask(cases, mesh, cases_dir, progress, ident, scheduler=None, workers=2)
                                dashboard_address=':0')
         client = Client(cluster)
     try:
-        # A case whose worker dies is rescheduled by Dask itself (its
-        # allowed-failures); a case that fails in the model fails once and is
+        # A task whose worker dies is rescheduled by Dask itself (its
+        # allowed-failures); a task that fails in the model fails once and is
         # reported after the others are stored. Keys carry the identity, so
         # studies sharing a scheduler never share results across meshes or builds.
         tag = ident['exe_sha256'][:8] + f"-{mesh['mesh_size']:g}-{mesh['z_size']:g}-" \
             f"{mesh['polyp_intervals']}"
-        futures = [client.submit(run_case, c, mesh, key=f"case-{c['id']}-{tag}", pure=False)
-                   for c in cases]
+        futures = [client.submit(run_task, t, mesh, key=f"case-{t[0]['id']}-{tag}", pure=False)
+                   for t in task_list]
         failures = []
         for fut in as_completed(futures):
             try:
-                row = fut.result()
+                rows = fut.result()
             except Exception as e:  # noqa: BLE001 - reported below with the case
                 failures.append(str(e))
                 continue
-            store({**row, 'identity': ident}, cases_dir)
-            progress.update(1)
+            for row in rows:
+                store({**row, 'identity': ident}, cases_dir)
+            progress.update(len(rows))
         if failures:
-            raise RuntimeError(f"{len(failures)} case(s) failed:\n" + '\n'.join(failures))
+            raise RuntimeError(f"{len(failures)} task(s) failed:\n" + '\n'.join(failures))
     finally:
         client.close()
         if cluster is not None:
@@ -288,20 +372,21 @@ def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size
     cases = cases if cases is not None else designs.DESIGNS[name]()
     if not any(c.get('kind') == 'simulate' for c in cases):
         cases = designs.with_references(cases)
-    todo = pending(cases, cases_dir, ident)
+    task_list = pending_tasks(cases, pending(cases, cases_dir, ident))
+    run_now = sum(len(t) for t in task_list)
     t0 = time.perf_counter()
-    with tqdm(total=len(cases), initial=len(cases) - len(todo), desc=name, unit='case',
+    with tqdm(total=len(cases), initial=len(cases) - run_now, desc=name, unit='case',
               disable=quiet) as progress:
         if serial:
-            run_serial(todo, mesh, cases_dir, progress, ident)
+            run_serial(task_list, mesh, cases_dir, progress, ident)
         else:
-            run_dask(todo, mesh, cases_dir, progress, ident, scheduler, workers)
+            run_dask(task_list, mesh, cases_dir, progress, ident, scheduler, workers)
     wall = time.perf_counter() - t0
     rows = table(cases, cases_dir)
     write_csv(rows, out / 'table.csv')
     case_seconds = [json.loads((cases_dir / f"{c['id']}.json").read_text())['seconds']
                     for c in cases]
-    meta = {'study': name, 'cases': len(cases), 'run_now': len(todo),
+    meta = {'study': name, 'cases': len(cases), 'run_now': run_now,
             'wall_seconds_this_run': wall, 'case_seconds_total': sum(case_seconds),
             'engine': 'serial' if serial else (scheduler or f'LocalCluster({workers})'),
             'mesh': mesh, 'identity': ident, 'modes': N_MODES, 'versions': versions(),

@@ -108,3 +108,25 @@ def test_l16_is_orthogonal():
     for i in range(5):
         for j in range(i + 1, 5):
             assert len({(r[i], r[j]) for r in rows}) == 16
+
+
+def test_cases_differing_only_in_alpha_run_as_one_sweep_with_the_direct_answers(tmp_path):
+    # One `vocalfold modal --polyp-alphas` task for the three stiffnesses, the
+    # healthy reference on its own; each row against a direct run of its case.
+    cases = [designs.make(A=1.5 * MM, B=1.0 * MM, C=1.5 * MM, alpha=a) for a in (2.0, 3.0, 5.0)]
+    grouped = study.tasks(designs.with_references(cases))
+    assert sorted(len(t) for t in grouped) == [1, 3]
+    assert [c['alpha'] for c in max(grouped, key=len)] == [3.0, 2.0, 5.0]  # middle first
+    rows, meta = study.run_study('mass-stiffness', out=tmp_path, cases=cases, analyse=False,
+                                 quiet=True, serial=True, **COARSE)
+    assert meta['run_now'] == 4
+    mesh = {'exe': str(study.EXE), **COARSE}
+    by_id = {r['id']: r for r in rows}
+    for c in cases:
+        direct = study.run_modal(c, mesh)
+        for i in range(1, 5):
+            f_sweep, f_direct = by_id[c['id']][f'f{i}_hz'], direct[f'f{i}_hz']
+            assert abs(f_sweep - f_direct) < 1e-9 * f_direct, (c['id'], i, f_sweep, f_direct)
+    # The stiffness moves the frequencies by more than that agreement.
+    f1 = [by_id[c['id']]['f1_hz'] for c in cases]
+    assert max(f1) - min(f1) > 1e-6 * f1[0]
