@@ -8,7 +8,8 @@
 use super::section_mesher::check_size;
 use super::{
     attach_polyp_3d, attach_polyp_3d_tied, attach_polyp_section, extrude, extrude_levels,
-    mesh_section, mesh_section_columns, stations, MeshError, Refinement, TetMesh, TriMesh,
+    mesh_section, mesh_section_columns, mesh_section_columns_graded, stations, MeshError,
+    Refinement, TetMesh, TriMesh,
 };
 use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 
@@ -146,7 +147,9 @@ pub fn fold_tets(
         return tied_fold(profile, h, length, z_layers, pm, rx.spacing);
     }
     let xs = stations(0.0, profile.thickness, h, Some(rx));
-    let section = mesh_section_columns(profile, h, &xs)?;
+    // The refined columns end in the body where they are finer than its rows:
+    // every node of the section is repeated on every level.
+    let section = mesh_section_columns_graded(profile, h, &xs)?;
     let rz = pm.z_refinement();
     let z_size = length / z_layers as f64;
     let mut zs = stations(0.0, 0.5 * length, z_size, Some(rz));

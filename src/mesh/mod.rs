@@ -14,7 +14,9 @@ pub use extrude::{extrude, extrude_levels, signed_volume, TetMesh, Tie};
 pub use fold_mesh::{fold_section, fold_tets, PolypJoint, PolypMeshing, DEFAULT_POLYP_INTERVALS};
 pub use polyp_mesh::{attach_polyp_3d, attach_polyp_section};
 pub use rectangle::rectangle;
-pub use section_mesher::{mesh_section, mesh_section_columns, MeshError};
+pub use section_mesher::{
+    mesh_section, mesh_section_columns, mesh_section_columns_graded, MeshError,
+};
 pub use stations::{stations, Refinement};
 pub use tied_polyp::attach_polyp_3d_tied;
 pub use vtu::{write_tet_vtu, write_vtu, VtuField};

@@ -67,6 +67,32 @@ pub fn mesh_section_columns(
     h: f64,
     xs: &[f64],
 ) -> Result<TriMesh, MeshError> {
+    mesh_columns(profile, h, xs, false)
+}
+
+/// As `mesh_section_columns`, but in the body layer a column ends where it and
+/// its neighbours are finer than the rows there: wherever the two columns on
+/// either side of one are no farther apart than the row height, that column
+/// stops at the row and the cell below spans both (three triangles join the
+/// fine row to the coarse one, no hanging node), alternate columns at a time.
+/// The polyp's refined columns then reach through the cover and the ligament,
+/// where the footprint loads the fold, and not through the deep body, whose
+/// rows are 1.5–2 h tall (the 3D fold with a polyp: its nodes are the
+/// section's times the levels).
+pub fn mesh_section_columns_graded(
+    profile: &LayerProfile,
+    h: f64,
+    xs: &[f64],
+) -> Result<TriMesh, MeshError> {
+    mesh_columns(profile, h, xs, true)
+}
+
+fn mesh_columns(
+    profile: &LayerProfile,
+    h: f64,
+    xs: &[f64],
+    graded: bool,
+) -> Result<TriMesh, MeshError> {
     check_size(profile, h)?;
     let t = profile.thickness;
     if xs.len() < 2
@@ -116,13 +142,14 @@ pub fn mesh_section_columns(
         .flat_map(|(&l, n)| std::iter::repeat_n(l, n))
         .collect();
 
-    // Nodes column by column; node (i, j) has index i*(ny+1) + j, j = 0 on the medial surface.
-    let mut nodes = Vec::with_capacity((nx + 1) * (ny + 1));
-    for &x in xs {
+    // Node positions of every column and row; j = 0 on the medial surface.
+    let mut pos = vec![[0.0f64; 2]; (nx + 1) * (ny + 1)];
+    for (i, &x) in xs.iter().enumerate() {
         let total = depth_at(x);
         let b = layer_bounds(x);
         let c = profile.medial(x);
-        nodes.push([x, c]);
+        pos[i * (ny + 1)] = [x, c];
+        let mut j = 0;
         for l in 0..3 {
             let (xi0, xi1) = (stretched(b[l], h, total), stretched(b[l + 1], h, total));
             for k in 1..=rows[l] {
@@ -133,11 +160,52 @@ pub fn mesh_section_columns(
                 } else {
                     unstretched(xi, h, total)
                 };
-                nodes.push([x, c + d]);
+                j += 1;
+                pos[i * (ny + 1) + j] = [x, c + d];
             }
         }
     }
-    let id = |i: usize, j: usize| i * (ny + 1) + j;
+    let at = |i: usize, j: usize| pos[i * (ny + 1) + j];
+    // The columns present at each node row: all at the medial surface; graded,
+    // a body row drops every other column whose neighbours are no farther
+    // apart than the row below is tall.
+    let first_body_row = rows[0] + rows[1];
+    let mut active: Vec<Vec<usize>> = vec![(0..=nx).collect()];
+    for j in 0..ny {
+        let above = &active[j];
+        let mut below = Vec::with_capacity(above.len());
+        let mut k = 0;
+        while k < above.len() {
+            below.push(above[k]);
+            let droppable = graded && j >= first_body_row && k + 2 < above.len();
+            if droppable {
+                let (l, i, r) = (above[k], above[k + 1], above[k + 2]);
+                let width = at(r, j + 1)[0] - at(l, j + 1)[0];
+                let height = at(i, j + 1)[1] - at(i, j)[1];
+                if width <= height {
+                    k += 2; // i ends at row j; l's cell below reaches r
+                    continue;
+                }
+            }
+            k += 1;
+        }
+        active.push(below);
+    }
+    // Nodes column by column, each column down to its last row.
+    let mut index = vec![usize::MAX; (nx + 1) * (ny + 1)];
+    let mut nodes = Vec::with_capacity((nx + 1) * (ny + 1));
+    let last_row = |i: usize| {
+        (0..=ny)
+            .take_while(|&j| active[j].binary_search(&i).is_ok())
+            .last()
+    };
+    for i in 0..=nx {
+        for j in 0..=last_row(i).unwrap_or(0) {
+            index[i * (ny + 1) + j] = nodes.len();
+            nodes.push(at(i, j));
+        }
+    }
+    let id = |i: usize, j: usize| index[i * (ny + 1) + j];
     let dist2 = |a: usize, b: usize| {
         let (p, q) = (nodes[a], nodes[b]);
         (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)
@@ -145,24 +213,42 @@ pub fn mesh_section_columns(
 
     let mut triangles = Vec::with_capacity(2 * nx * ny);
     let mut layers = Vec::with_capacity(2 * nx * ny);
-    for i in 0..nx {
+    // Column by column, row by row (the order of the ungraded mesh's cells).
+    for l in 0..nx {
         for (j, &layer) in row_layer.iter().enumerate() {
-            // Cell corners; x increases with i, y with j, so (a, b, c, d) is counter-clockwise
-            // in the (x, y) plane when listed as a=(i,j), b=(i+1,j), c=(i+1,j+1), d=(i,j+1).
-            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-            let pair = if dist2(a, c) <= dist2(b, d) {
-                [[a, b, c], [a, c, d]]
-            } else {
-                [[a, b, d], [b, c, d]]
+            let below = &active[j + 1];
+            let Ok(p) = below.binary_search(&l) else {
+                continue;
             };
-            for tri in pair {
+            let Some(&r) = below.get(p + 1) else {
+                continue;
+            };
+            // Cell corners; x increases with the column, y with j, so (a, b, c, d) is
+            // counter-clockwise in the (x, y) plane as a=(l,j), b=(r,j), c=(r,j+1), d=(l,j+1).
+            let (a, b, c, d) = (id(l, j), id(r, j), id(r, j + 1), id(l, j + 1));
+            let ending: Vec<usize> = active[j]
+                .iter()
+                .copied()
+                .filter(|&i| i > l && i < r)
+                .collect();
+            let cell: Vec<[usize; 3]> = match ending.as_slice() {
+                [] if dist2(a, c) <= dist2(b, d) => vec![[a, b, c], [a, c, d]],
+                [] => vec![[a, b, d], [b, c, d]],
+                // Column m ends at row j: (l,j), (m,j), (r,j) over (l,j+1), (r,j+1).
+                &[m] => {
+                    let e = id(m, j);
+                    vec![[a, e, d], [e, c, d], [e, b, c]]
+                }
+                _ => unreachable!("alternate columns end at a row"),
+            };
+            for tri in cell {
                 triangles.push(tri);
                 layers.push(layer);
             }
         }
     }
 
-    let fixed_nodes = (0..=nx).map(|i| id(i, ny)).collect();
+    let fixed_nodes = active[ny].iter().map(|&i| id(i, ny)).collect();
     let medial_nodes: Vec<usize> = (0..=nx).map(|i| id(i, 0)).collect();
     let mesh = TriMesh {
         nodes,
@@ -252,6 +338,89 @@ mod tests {
             .iter()
             .all(|&n| (m.nodes[n][1] - p.medial(m.nodes[n][0])).abs() < 1e-15));
         assert!(m.min_angle_deg() > 15.0, "min angle {}", m.min_angle_deg());
+    }
+
+    /// Columns refined over a footprint, as the 3D polyp's (0.19 mm over 3 mm).
+    fn refined_columns(p: &LayerProfile, h: f64) -> Vec<f64> {
+        let r = super::super::Refinement {
+            from: 0.5 * p.thickness - 1.5e-3,
+            to: 0.5 * p.thickness + 1.5e-3,
+            spacing: 3e-3 / 16.0,
+            cosine: false,
+        };
+        super::super::stations(0.0, p.thickness, h, Some(r))
+    }
+
+    #[test]
+    fn the_graded_section_conforms_and_keeps_the_fine_cover() {
+        let p = profile();
+        let h = 4.5e-4;
+        let xs = refined_columns(&p, h);
+        let fine = mesh_section_columns(&p, h, &xs).unwrap();
+        let graded = mesh_section_columns_graded(&p, h, &xs).unwrap();
+        assert!(
+            graded.nodes.len() < fine.nodes.len() * 3 / 4,
+            "{} of {} nodes",
+            graded.nodes.len(),
+            fine.nodes.len()
+        );
+        // Conforming: every edge is shared by two triangles or lies on the outline,
+        // and the outline is the ungraded mesh's (its length the same to round-off).
+        let boundary = |m: &TriMesh| {
+            let mut count = std::collections::HashMap::new();
+            for t in &m.triangles {
+                for k in 0..3 {
+                    let (a, b) = (t[k], t[(k + 1) % 3]);
+                    *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+                }
+            }
+            assert!(
+                count.values().all(|&c| c <= 2),
+                "an edge in three triangles"
+            );
+            count
+                .iter()
+                .filter(|(_, &c)| c == 1)
+                .map(|(&(a, b), _)| {
+                    let (p, q) = (m.nodes[a], m.nodes[b]);
+                    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt()
+                })
+                .sum::<f64>()
+        };
+        let (lf, lg) = (boundary(&fine), boundary(&graded));
+        assert!((lf - lg).abs() < 1e-12 * lf, "outline {lg} against {lf}");
+        // The area changes only by the chords of the body rows a column leaves.
+        assert!((graded.area() - fine.area()).abs() < 1e-4 * fine.area());
+        assert!(
+            graded.min_angle_deg() > 10.0,
+            "min angle {}",
+            graded.min_angle_deg()
+        );
+        // Cover and ligament keep every column: their triangles are the same.
+        let upper = |m: &TriMesh| {
+            let mut v: Vec<[u64; 6]> = (0..m.triangles.len())
+                .filter(|&t| m.layers[t] != Layer::Body)
+                .map(|t| {
+                    let mut c: Vec<[u64; 2]> = m.triangles[t]
+                        .iter()
+                        .map(|&n| m.nodes[n].map(f64::to_bits))
+                        .collect();
+                    c.sort_unstable();
+                    [c[0][0], c[0][1], c[1][0], c[1][1], c[2][0], c[2][1]]
+                })
+                .collect();
+            v.sort_unstable();
+            v
+        };
+        assert_eq!(upper(&fine), upper(&graded));
+        assert_eq!(graded.medial_nodes.len(), fine.medial_nodes.len());
+        // Without refinement the ungraded and the graded meshes are one mesh.
+        let plain: Vec<f64> = (0..=10).map(|i| p.thickness * i as f64 / 10.0).collect();
+        let (a, b) = (
+            mesh_section_columns(&p, h, &plain).unwrap(),
+            mesh_section_columns_graded(&p, h, &plain).unwrap(),
+        );
+        assert_eq!(a.triangles, b.triangles);
     }
 
     #[test]
