@@ -113,7 +113,7 @@ fn polyp_mass_stiffness_and_position_move_the_frequencies_as_the_thesis_found() 
 fn a_stiffness_sweep_from_one_factor_gives_the_direct_solutions() {
     // The factorial's four α_P levels on one mesh: the first solved by
     // Lanczos, the others by Davidson from its factor (nearby_modes), with
-    // K(α) from two assemblies. Against a direct solve of each level (its own
+    // K(α) from the polyp's unit stiffness. Against a direct solve of each level (its own
     // assembly, factor and Lanczos): two methods, each to a backward error of
     // 1e-12, so their eigenvalues agree far below any shift a study reports.
     // A coarse mesh keeps the test short; the order is the study's.
@@ -141,7 +141,7 @@ fn a_stiffness_sweep_from_one_factor_gives_the_direct_solutions() {
             );
         }
         // The sweep's own pairs pass the solver's backward-error test on K(α)
-        // assembled directly (so the two-assembly K(α) is that K).
+        // assembled directly (so the swept K(α) is that K).
         for (&l, x) in level.modes.eigenvalues.iter().zip(&level.modes.vectors) {
             let e = backward_error(&direct.k, &direct.m, l, x);
             assert!(

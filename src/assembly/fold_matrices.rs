@@ -135,3 +135,29 @@ pub fn tet_matrices(mesh: &TetMesh, dofs: &DofMap, materials: &RegionMaterials) 
         |e| tet4::fibre_shaped(&coords(e)),
     )
 }
+
+/// 3D: the stiffness of the elements of `region` alone, made of `material`, on
+/// the pattern of the whole mesh (`tet_matrices`'s): a region's share of K, so
+/// that a sweep of its modulus adds multiples of it instead of assembling again
+/// (K is linear in an isotropic region's E at fixed ν).
+pub fn tet_region_stiffness(
+    mesh: &TetMesh,
+    dofs: &DofMap,
+    material: &TransverselyIsotropic,
+    region: Layer,
+) -> SymMatrix {
+    let d = material.stiffness_3d();
+    let elems: Vec<[Option<usize>; 12]> = mesh
+        .tets
+        .iter()
+        .map(|c| dofs.element_eqs::<12>(c))
+        .collect();
+    let pattern = SparsePattern::new(dofs, &elems);
+    pattern.assemble(&elems, |e| {
+        if mesh.layers[e] == region {
+            tet4::stiffness(&mesh.tets[e].map(|n| mesh.nodes[n]), &d)
+        } else {
+            SMatrix::zeros()
+        }
+    })
+}

@@ -8,7 +8,8 @@ mod tie;
 
 pub use dof_map::DofMap;
 pub use fold_matrices::{
-    tet_matrices, tri_matrices, tri_section_matrices, FoldMatrices, RegionMaterials,
+    tet_matrices, tet_region_stiffness, tri_matrices, tri_section_matrices, FoldMatrices,
+    RegionMaterials,
 };
 pub use pattern::{SparsePattern, SymMatrix};
 pub use tie::tet_matrices_tied;

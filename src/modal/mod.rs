@@ -7,10 +7,12 @@ mod outline;
 pub use outline::{boundary_loop, plot_mode_outlines};
 
 use crate::assembly::{
-    tet_matrices_tied, tri_matrices, tri_section_matrices, DofMap, RegionMaterials, SymMatrix,
+    tet_matrices_tied, tet_region_stiffness, tri_matrices, tri_section_matrices, DofMap,
+    RegionMaterials, SymMatrix,
 };
 use crate::element::tri3::ZModes;
 use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
+use crate::material::TransverselyIsotropic;
 use crate::mesh::{fold_section, fold_tets, Layer, PolypJoint, PolypMeshing, TetMesh, TriMesh};
 use crate::solver::{
     lanczos_modes_kept, lowest_modes_ordered, nearby_modes, nested_dissection, Modes, DENSE_LIMIT,
@@ -153,24 +155,27 @@ pub fn fold_modes_polyp_alphas(
         .map_err(|e| e.to_string())?;
     let first_seconds = t1.elapsed().as_secs_f64();
     let mut out = Vec::with_capacity(alphas.len());
-    // The polyp's element stiffness is linear in its E (isotropic, ν fixed), so
-    // K(α) = K(α₁) + (α − α₁) K_unit with K_unit from one more assembly: the
-    // later levels need no assembly of their own.
-    let mut unit: Option<(f64, SymMatrix)> = None; // (α₂ − α₁, K(α₂) − K(α₁))
+    // K(α) = K(α₁) + (α − α₁) K₁ with K₁ the polyp's elements at α = 1 alone
+    // (K is linear in the polyp's E at fixed ν): the later levels assemble
+    // only the polyp, once. A tied polyp's condensed K is assembled per level.
+    let t0 = Instant::now();
+    let unit = system.region_stiffness(
+        &Polyp {
+            alpha: 1.0,
+            ..mp.polyp
+        }
+        .material(spec.materials[Layer::Ligament as usize].e_z),
+        Layer::Polyp,
+    );
+    let mut unit_seconds = t0.elapsed().as_secs_f64();
     for &alpha in rest {
         let t0 = Instant::now();
         let k = match &unit {
-            Some((a2, d)) => SymMatrix::combine(&[(1.0, &system.k), ((alpha - first) / a2, d)]),
-            None => {
-                let k = system.stiffness(&spec_at(alpha)?.materials, &spec.prestress);
-                if alpha != first {
-                    let d = SymMatrix::combine(&[(1.0, &k), (-1.0, &system.k)]);
-                    unit = Some((alpha - first, d));
-                }
-                k
-            }
+            Some(k1) => SymMatrix::combine(&[(1.0, &system.k), (alpha - first, k1)]),
+            None => system.stiffness(&spec_at(alpha)?.materials, &spec.prestress),
         };
-        let assembly_seconds = t0.elapsed().as_secs_f64();
+        // The one assembly of the polyp is counted to the first level that uses it.
+        let assembly_seconds = t0.elapsed().as_secs_f64() + std::mem::take(&mut unit_seconds);
         let t1 = Instant::now();
         let modes = nearby_modes(&k, &system.m, count, &mut kept).map_err(|e| e.to_string())?;
         let solve_seconds = t1.elapsed().as_secs_f64();
@@ -215,6 +220,22 @@ impl FoldSystem {
         };
         let (_, fm) = tet_matrices_tied(tets, materials);
         fm.stiffness_with_prestress(prestress)
+    }
+
+    /// 3D without ties: the stiffness of `region`'s elements alone, made of
+    /// `material`, on this system's pattern (None for a tied mesh, whose K is
+    /// condensed).
+    fn region_stiffness(
+        &self,
+        material: &TransverselyIsotropic,
+        region: Layer,
+    ) -> Option<SymMatrix> {
+        match &self.mesh {
+            FoldMesh::Three(tets) if tets.ties.is_empty() => {
+                Some(tet_region_stiffness(tets, &self.dofs, material, region))
+            }
+            _ => None,
+        }
     }
 
     fn clone_with_stiffness(&self, k: SymMatrix) -> FoldSystem {

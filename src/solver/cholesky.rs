@@ -228,19 +228,46 @@ impl SparseCholesky {
         a: &SymMatrix,
         candidate: Option<&[usize]>,
     ) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
+        Self::analyse_from(a, candidate, true)
+    }
+
+    /// The analysis with `candidate` alone, without AMD's: for the 3D folds, on
+    /// which geometric nested dissection fills 12–19 % less than AMD in every
+    /// case measured (healthy, small, wide and default polyps: 3.10 M against
+    /// 3.84 M entries at 8,640 DOFs, 22.2 M against 25.1 M at 40 k), so that the
+    /// comparison only cost AMD's analysis (a tenth of a second at 30 k DOFs,
+    /// paid once per case of a study).
+    pub fn analyse_candidate(
+        a: &SymMatrix,
+        candidate: &[usize],
+    ) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
+        Self::analyse_from(a, Some(candidate), false)
+    }
+
+    fn analyse_from(
+        a: &SymMatrix,
+        candidate: Option<&[usize]>,
+        with_amd: bool,
+    ) -> Result<Arc<SymbolicCholesky<usize>>, CholeskyError> {
         let analyse = |ord| {
             factorize_symbolic_cholesky(a.mat.symbolic(), Side::Lower, ord, Default::default())
                 .map_err(|e| CholeskyError::Generic(format!("{e:?}")))
         };
-        let mut best = analyse(SymmetricOrdering::Amd)?;
+        let mut best = None;
+        if with_amd || candidate.is_none() {
+            best = Some(analyse(SymmetricOrdering::Amd)?);
+        }
         if candidate.is_none() {
             // The natural order of a banded 2D numbering can beat AMD; a 3D mesh
             // comes with its nested dissection, against which natural order
             // fills 3× more (85 M against 29 M entries at 41 k DOFs) and its
             // analysis alone costs a fifth of a second.
             let natural = analyse(SymmetricOrdering::Identity)?;
-            if natural.len_val() < best.len_val() {
-                best = natural;
+            if best
+                .as_ref()
+                .is_none_or(|b| natural.len_val() < b.len_val())
+            {
+                best = Some(natural);
             }
         }
         if let Some(fwd) = candidate {
@@ -257,11 +284,11 @@ impl SparseCholesky {
             }
             let perm = faer::perm::PermRef::new_checked(fwd, &inv, fwd.len());
             let custom = analyse(SymmetricOrdering::Custom(perm))?;
-            if custom.len_val() < best.len_val() {
-                best = custom;
+            if best.as_ref().is_none_or(|b| custom.len_val() < b.len_val()) {
+                best = Some(custom);
             }
         }
-        Ok(Arc::new(best))
+        Ok(Arc::new(best.expect("an ordering was analysed")))
     }
 
     /// Factors `a`, which must have the pattern `symbolic` was made from.

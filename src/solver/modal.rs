@@ -196,8 +196,10 @@ pub struct KeptLanczos {
     /// after the other), and M times it when known (else empty).
     pub(super) basis: Vec<f64>,
     pub(super) m_basis: Vec<f64>,
-    /// The Ritz vectors of every problem solved from it so far, newest first.
+    /// The Ritz vectors of every problem solved from it so far, newest first,
+    /// and M times them.
     pub(super) kept_pairs: Vec<f64>,
+    pub(super) kept_m_pairs: Vec<f64>,
 }
 
 /// As `lanczos_modes_ordered`, keeping the factor.
@@ -218,20 +220,34 @@ pub fn lanczos_modes_kept(
         SymMatrix::combine(&[(1.0, k), (-shift, m)])
     };
     let factor = SparseCholesky::factor(
-        SparseCholesky::analyse_with(&shifted, ordering).map_err(ModalError::Factor)?,
+        match ordering {
+            Some(order) => SparseCholesky::analyse_candidate(&shifted, order),
+            None => SparseCholesky::analyse_with(&shifted, None),
+        }
+        .map_err(ModalError::Factor)?,
         &shifted,
     )
     .map_err(ModalError::Factor)?;
     let mut work = factor.workspace();
     let modes = lanczos_grow(k, m, &factor, &mut work, count, shift)?;
     let basis: Vec<f64> = modes.vectors.concat();
-    let kept_pairs = basis.clone();
+    let m_basis: Vec<f64> = modes
+        .vectors
+        .iter()
+        .flat_map(|x| {
+            let mut y = vec![0.0; n];
+            m.mul_add(x, 1.0, &mut y);
+            y
+        })
+        .collect();
+    let (kept_pairs, kept_m_pairs) = (basis.clone(), m_basis.clone());
     Ok(KeptLanczos {
         modes,
         factor,
         basis,
-        m_basis: Vec::new(),
+        m_basis,
         kept_pairs,
+        kept_m_pairs,
     })
 }
 

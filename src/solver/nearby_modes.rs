@@ -126,18 +126,17 @@ impl Space {
         h.as_mut()
             .submatrix_mut(0, 0, s, s)
             .copy_from(self.h.as_ref());
-        let (b1, b2) = (inner(&self.v, &kt), inner(&self.kv, &t));
-        let (d1, d2) = (inner(&t, &kt), inner(&kt, &t));
+        // K is symmetric: B once, mirrored; D averaged with its transpose.
+        let (b, d) = (inner(&self.v, &kt), inner(&t, &kt));
         for i in 0..s {
             for j in 0..c {
-                let b = 0.5 * (b1[(i, j)] + b2[(i, j)]);
-                h[(i, s + j)] = b;
-                h[(s + j, i)] = b;
+                h[(i, s + j)] = b[(i, j)];
+                h[(s + j, i)] = b[(i, j)];
             }
         }
         for i in 0..c {
             for j in 0..c {
-                h[(s + i, s + j)] = 0.5 * (d1[(i, j)] + d2[(i, j)]);
+                h[(s + i, s + j)] = 0.5 * (d[(i, j)] + d[(j, i)]);
             }
         }
         self.h = h;
@@ -254,8 +253,9 @@ pub fn nearby_modes(
             };
             // The next problem starts from these pairs and the earlier problems'.
             near.kept_pairs.splice(0..0, x.data.iter().copied());
+            near.kept_m_pairs.splice(0..0, mx.data.iter().copied());
             let kept = Block::new(n, near.kept_pairs.clone());
-            let m_kept = kept.times(m);
+            let m_kept = Block::new(n, near.kept_m_pairs.clone());
             let empty = Block::new(n, Vec::new());
             let (basis, m_basis) = m_orthogonalised(&empty, &empty, kept, m_kept);
             near.basis = basis.data;
