@@ -157,3 +157,29 @@ fn a_stiffness_sweep_from_one_factor_gives_the_direct_solutions() {
         "{shifts:?}"
     );
 }
+
+#[test]
+fn a_stiffness_sweep_refuses_a_bad_level_before_any_work() {
+    let spec = spec_with(
+        Polyp::new(1.5e-3, 1.5e-3, 1.5e-3, 0.0),
+        false,
+        8e-4,
+        2.0e-3,
+        8,
+    );
+    let profile = LayerProfile::default_profile();
+    for bad in [f64::NAN, -1.0, 0.0, f64::INFINITY] {
+        let e = fold_modes_polyp_alphas(&profile, &spec, 4, &[3.0, bad])
+            .err()
+            .unwrap_or_else(|| panic!("α_P = {bad} was accepted"));
+        assert!(e.contains("must be > 0"), "{e}");
+    }
+    let healthy = spec_with(
+        Polyp::new(1.5e-3, 1.5e-3, 1.5e-3, 0.0),
+        true,
+        8e-4,
+        2.0e-3,
+        8,
+    );
+    assert!(fold_modes_polyp_alphas(&profile, &healthy, 4, &[3.0, 4.0]).is_err());
+}

@@ -145,6 +145,11 @@ pub fn fold_modes_polyp_alphas(
         s.polyp = Some(ModalPolyp { polyp, ..mp });
         Ok(s)
     };
+    // Every level checked before any work (a NaN or a negative α_P would reach
+    // the later levels only through K(α) below).
+    for &alpha in alphas {
+        spec_at(alpha)?;
+    }
     let Some((&first, rest)) = alphas.split_first() else {
         return Ok(Vec::new());
     };

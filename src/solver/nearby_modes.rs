@@ -241,6 +241,8 @@ pub fn nearby_modes(
                 .map(|(a, b)| a - th * b)
                 .collect();
             let error = backward_error_of_residual(norms, th, x.col(j), &r);
+            // A NaN (a K with NaN entries) never passes and is kept as the worst.
+            let error = if error.is_nan() { f64::INFINITY } else { error };
             worst = worst.max(error);
             if error > TOLERANCE {
                 residuals.extend(r);
