@@ -61,8 +61,8 @@ pub struct ModalArgs {
     pub json_only: bool,
     /// 3D, with a polyp: solve at each of these polyp stiffnesses α_P
     /// (comma-separated) on the one mesh they share, the first directly, the
-    /// others from its factor and Krylov space (as exact, a fraction of the
-    /// time); writes alpha_sweep.json (one modes.json entry per value) and
+    /// others from its factor and Ritz vectors (to the same backward error, a
+    /// fraction of the time); writes alpha_sweep.json (one modes.json entry per value) and
     /// modes.json of the first.
     #[arg(long, value_delimiter = ',', value_name = "A1,A2,...")]
     pub polyp_alphas: Vec<f64>,

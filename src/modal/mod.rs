@@ -120,7 +120,7 @@ pub fn fold_modes(
 /// The fold's lowest `count` modes at each polyp stiffness α_P of `alphas` (the
 /// polyp's E = α_P E_L; `spec` must have a polyp), on the one mesh they share:
 /// α_P shapes no mesh and changes no mass. The first level is solved as
-/// `fold_modes` does; the others start from its factor and Krylov space
+/// `fold_modes` does; the others start from its factor and Ritz vectors
 /// (`nearby_modes`), each to the same backward error, without a factor of their
 /// own. `solve_seconds` of each is its own eigen-solution; `assembly_seconds`
 /// of the later ones is their stiffness assembly alone.
@@ -193,7 +193,6 @@ pub fn fold_modes_polyp_alphas(
 }
 
 /// A meshed and assembled fold, before its eigen-solution.
-#[derive(Clone)]
 struct FoldSystem {
     mesh: FoldMesh,
     section: TriMesh,
@@ -206,8 +205,8 @@ struct FoldSystem {
 }
 
 impl FoldSystem {
-    /// 3D on the sparse path: nested dissection from the geometry, offered to the
-    /// Cholesky analysis (which keeps it if it fills less than AMD).
+    /// 3D on the sparse path: nested dissection from the geometry, taken by the
+    /// Cholesky analysis without AMD's (`SparseCholesky::analyse_candidate`).
     fn ordering(&self) -> Option<Vec<usize>> {
         match &self.mesh {
             FoldMesh::Three(t) if self.k.n() > DENSE_LIMIT => {
@@ -243,8 +242,18 @@ impl FoldSystem {
         }
     }
 
+    /// This system with stiffness `k` (the rest copied, the old K not).
     fn clone_with_stiffness(&self, k: SymMatrix) -> FoldSystem {
-        FoldSystem { k, ..self.clone() }
+        FoldSystem {
+            mesh: self.mesh.clone(),
+            section: self.section.clone(),
+            dofs: self.dofs.clone(),
+            k,
+            m: self.m.clone(),
+            length: self.length,
+            polyp: self.polyp,
+            assembly_seconds: self.assembly_seconds,
+        }
     }
 
     fn solved(self, modes: Modes, solve_seconds: f64) -> FoldModal {

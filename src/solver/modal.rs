@@ -192,12 +192,9 @@ pub fn lanczos_modes_ordered(
 pub struct KeptLanczos {
     pub modes: Modes,
     pub(super) factor: SparseCholesky,
-    /// The start of the next nearby problem's space (n entries a vector, one
-    /// after the other), and M times it when known (else empty).
-    pub(super) basis: Vec<f64>,
-    pub(super) m_basis: Vec<f64>,
-    /// The Ritz vectors of every problem solved from it so far, newest first,
-    /// and M times them.
+    /// The Ritz vectors of every problem solved from it so far, newest first
+    /// (n entries a vector, one after the other): the start of the next one's
+    /// space; and M times them.
     pub(super) kept_pairs: Vec<f64>,
     pub(super) kept_m_pairs: Vec<f64>,
 }
@@ -230,8 +227,8 @@ pub fn lanczos_modes_kept(
     .map_err(ModalError::Factor)?;
     let mut work = factor.workspace();
     let modes = lanczos_grow(k, m, &factor, &mut work, count, shift)?;
-    let basis: Vec<f64> = modes.vectors.concat();
-    let m_basis: Vec<f64> = modes
+    let kept_pairs: Vec<f64> = modes.vectors.concat();
+    let kept_m_pairs: Vec<f64> = modes
         .vectors
         .iter()
         .flat_map(|x| {
@@ -240,12 +237,9 @@ pub fn lanczos_modes_kept(
             y
         })
         .collect();
-    let (kept_pairs, kept_m_pairs) = (basis.clone(), m_basis.clone());
     Ok(KeptLanczos {
         modes,
         factor,
-        basis,
-        m_basis,
         kept_pairs,
         kept_m_pairs,
     })

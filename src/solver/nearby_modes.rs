@@ -210,13 +210,9 @@ pub fn nearby_modes(
     }
     let norms = [norm_1(k), norm_1(m)];
     let mut space = Space::new(n);
-    let start = Block::new(n, near.basis.clone());
-    // M times the start, unless kept with it.
-    let m_start = if near.m_basis.len() == near.basis.len() {
-        Block::new(n, near.m_basis.clone())
-    } else {
-        start.times(m)
-    };
+    // The space starts as the kept Ritz vectors, M-orthonormalised by `extend`.
+    let start = Block::new(n, near.kept_pairs.clone());
+    let m_start = Block::new(n, near.kept_m_pairs.clone());
     space.extend(k, start, m_start);
     loop {
         let s = space.v.cols();
@@ -256,12 +252,6 @@ pub fn nearby_modes(
             // The next problem starts from these pairs and the earlier problems'.
             near.kept_pairs.splice(0..0, x.data.iter().copied());
             near.kept_m_pairs.splice(0..0, mx.data.iter().copied());
-            let kept = Block::new(n, near.kept_pairs.clone());
-            let m_kept = Block::new(n, near.kept_m_pairs.clone());
-            let empty = Block::new(n, Vec::new());
-            let (basis, m_basis) = m_orthogonalised(&empty, &empty, kept, m_kept);
-            near.basis = basis.data;
-            near.m_basis = m_basis.data;
             return Ok(modes);
         }
         let mut t = Block::new(n, residuals);
