@@ -55,6 +55,9 @@ impl fmt::Display for ContactError {
 }
 impl std::error::Error for ContactError {}
 
+/// Residual [N] below which the contact forces count as converged whatever their
+/// size: 1e-15 N, twelve orders below the forces of phonation (mN to N).
+const FORCE_FLOOR: f64 = 1e-15;
 /// Newton iterations before giving up.
 const MAX_ITERATIONS: usize = 60;
 
@@ -120,7 +123,10 @@ impl ContactLaw {
             }
             let scale = phi.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
             residual = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if residual <= 1e-10 * scale {
+            // Relative to the largest force, or below a femtonewton (FORCE_FLOOR):
+            // a node that barely touches (force ~1e-9 N) can otherwise cross the
+            // penalty's kink back and forth with a residual of 1e-18 N.
+            if residual <= 1e-10 * scale || residual <= FORCE_FLOOR {
                 return Ok((f, delta));
             }
             // Nodes out of contact (dφ = 0) get δ_k = −r_k (their force goes to

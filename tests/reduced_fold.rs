@@ -94,3 +94,61 @@ fn the_onset_analysis_asks_for_the_full_order_fold() {
         .unwrap_err();
     assert!(e.to_string().contains("reduction = 0"), "{e}");
 }
+
+/// A reduced run of 20 ms with `cache_dir` = `cache` (None: no cache), and the
+/// cache's notes.
+fn cached_run(cache: Option<&std::path::Path>) -> (Vec<[f64; 4]>, Vec<String>) {
+    let mut sim = Simulation::new(None);
+    sim.set_integer(vr::REDUCTION, 1).unwrap();
+    if let Some(dir) = cache {
+        sim.set_string(vr::CACHE_DIR, dir.to_str().unwrap())
+            .unwrap();
+    }
+    sim.initialize().unwrap();
+    let notes = sim.basis_notes();
+    (common::record(&mut sim, 0.02, 1e-4), notes)
+}
+
+#[test]
+fn a_cached_basis_gives_the_uncached_run_to_the_bit_and_a_bad_file_is_rebuilt() {
+    let dir = common::temp_path("basis-cache");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (plain, none) = cached_run(None);
+    assert!(none.is_empty());
+    let (built, notes) = cached_run(Some(&dir));
+    assert!(notes.len() == 1 && notes[0].contains("stored"), "{notes:?}");
+    let (loaded, notes) = cached_run(Some(&dir));
+    assert!(notes.len() == 1 && notes[0].contains("loaded"), "{notes:?}");
+    assert_eq!(plain, built);
+    assert_eq!(
+        plain, loaded,
+        "the loaded basis is the built one, bit for bit"
+    );
+    // A corrupt file is reported, rebuilt over and the run is the same.
+    let file = std::fs::read_dir(&dir)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap()
+        .path();
+    let mut bytes = std::fs::read(&file).unwrap();
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 0x01;
+    std::fs::write(&file, &bytes).unwrap();
+    let (rebuilt, notes) = cached_run(Some(&dir));
+    assert!(
+        notes[0].contains("ignored") && notes[0].contains("checksum"),
+        "{notes:?}"
+    );
+    assert_eq!(plain, rebuilt);
+    assert!(
+        cached_run(Some(&dir)).1[0].contains("loaded"),
+        "the rebuilt file is good"
+    );
+    // A directory that cannot be made: reported, and the run goes on.
+    let blocked = file.join("below-a-file");
+    let (unwritten, notes) = cached_run(Some(&blocked));
+    assert!(notes[0].contains("could not be stored"), "{notes:?}");
+    assert_eq!(plain, unwritten);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -131,6 +131,8 @@ fn uniform_pressure_forces_sum_to_pressure_times_projected_length() {
         dynamic_tension: false,
         reduced_modes: None,
         large_strain: None,
+        interface_size: 0.0,
+        basis_cache: None,
     })
     .unwrap();
     // The medial nodes' (x, y) forces, node-major.

@@ -12,4 +12,4 @@ pub use fold_matrices::{
     RegionMaterials,
 };
 pub use pattern::{SparsePattern, SymMatrix};
-pub use tie::tet_matrices_tied;
+pub use tie::{condense_ties, tet_matrices_tied};

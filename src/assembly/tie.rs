@@ -1,38 +1,48 @@
-//! Matrices of a tetrahedral fold with tied nodes (a tied polyp, `mesh::tied_polyp`).
+//! Matrices of a fold with tied nodes (a tied polyp, `mesh::tied_polyp`; the medial
+//! nodes between the fold-air interface's stations, `model::fold::interface_ties`).
 //! A tied node has no DOFs of its own: u_tied = Σ w_k u(master_k). With the
 //! free DOFs of the extended mesh (tied nodes included) written as u_ext = P u,
 //! every matrix becomes Pᵀ A_ext P: the energy of the tied field, exactly. The
 //! condensed matrices share one pattern, as the assembled ones do.
 
 use super::{tet_matrices, DofMap, FoldMatrices, RegionMaterials, SymMatrix};
-use crate::mesh::TetMesh;
+use crate::mesh::{TetMesh, Tie};
 use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
 
 /// The free DOFs (fixed and tied nodes eliminated) and K, M and the fibre
 /// matrices of `mesh` on them. Without ties: `tet_matrices` as it is.
 pub fn tet_matrices_tied(mesh: &TetMesh, materials: &RegionMaterials) -> (DofMap, FoldMatrices) {
     let dofs = DofMap::new(mesh.nodes.len(), 3, &mesh.fixed_nodes);
-    if mesh.ties.is_empty() {
-        let fm = tet_matrices(mesh, &dofs, materials);
-        return (dofs, fm);
-    }
     let ext = tet_matrices(mesh, &dofs, materials);
-    let mut eliminated = vec![false; mesh.nodes.len()];
-    for &n in &mesh.fixed_nodes {
-        eliminated[n] = true;
+    condense_ties(mesh.nodes.len(), dofs, ext, &mesh.ties)
+}
+
+/// The matrices `ext` on the free DOFs `dofs` of `n_nodes` nodes, with the
+/// `ties`' nodes eliminated (every component of a tied node the same weighted
+/// sum of its masters' components; masters are not tied): the reduced DOF map
+/// and Pᵀ A P of each matrix. Without ties: `dofs` and `ext` as they are.
+pub fn condense_ties(
+    n_nodes: usize,
+    dofs: DofMap,
+    ext: FoldMatrices,
+    ties: &[Tie],
+) -> (DofMap, FoldMatrices) {
+    if ties.is_empty() {
+        return (dofs, ext);
     }
-    let mut tie_of = vec![None; mesh.nodes.len()];
-    for (i, t) in mesh.ties.iter().enumerate() {
-        eliminated[t.node] = true;
+    let mut tie_of = vec![None; n_nodes];
+    for (i, t) in ties.iter().enumerate() {
         tie_of[t.node] = Some(i);
     }
-    let reduced = DofMap::with_fixed(mesh.nodes.len(), 3, |node, _| eliminated[node]);
+    let reduced = DofMap::with_fixed(n_nodes, dofs.per_node(), |node, c| {
+        dofs.eq(node, c).is_none() || tie_of[node].is_some()
+    });
     // P by rows: each extended equation as a weighted sum of free ones.
     let image: Vec<Vec<(usize, f64)>> = (0..dofs.n_free())
         .map(|e| {
             let (node, c) = dofs.dof_of(e);
             match tie_of[node] {
-                Some(t) => mesh.ties[t]
+                Some(t) => ties[t]
                     .masters
                     .iter()
                     .filter_map(|&(m, w)| reduced.eq(m, c).map(|i| (i, w)))

@@ -96,6 +96,11 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
     sim.set_real(crate::model_description::vr::P_SUB, a.p_sub)?;
     apply_settings(&mut sim, &a.set)?;
     sim.initialize()?;
+    if !a.quiet {
+        for note in sim.basis_notes() {
+            eprintln!("{note}");
+        }
+    }
     let outputs: Vec<_> = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)

@@ -122,7 +122,15 @@ impl Instance {
             self.state = State::StepComplete;
         }
         self.logger.call(|| line.clone());
-        Ok(Status::Ok)
+        let warnings = self.sim.warnings();
+        for w in &warnings {
+            self.logger.error(Status::Warning, w);
+        }
+        Ok(if warnings.is_empty() {
+            Status::Ok
+        } else {
+            Status::Warning
+        })
     }
 
     pub fn enter_event_mode(&mut self) -> CallResult {

@@ -39,6 +39,11 @@ pub trait FmuModel {
     fn reset(&mut self);
     /// Builds the model for the current parameters and inputs; returns a line for the log.
     fn initialize(&mut self) -> Result<String, String>;
+    /// Warnings of the last `initialize` that did not stop it (a cache that could
+    /// not be read or written), for the log.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
     fn is_initialized(&self) -> bool;
     /// Advances by `h` seconds; on error the state is the one before the call.
     fn do_step(&mut self, h: f64) -> Result<(), StepError>;
@@ -131,10 +136,18 @@ impl FmuModel for crate::model::Simulation {
     }
     fn initialize(&mut self) -> Result<String, String> {
         crate::model::Simulation::initialize(self).map_err(|e| e.to_string())?;
-        Ok(format!(
-            "initialized with {} free DOFs",
-            self.n_dofs().unwrap_or(0)
-        ))
+        let mut line = format!("initialized with {} free DOFs", self.n_dofs().unwrap_or(0));
+        for note in self.basis_notes() {
+            line += &format!("; {note}");
+        }
+        Ok(line)
+    }
+    fn warnings(&self) -> Vec<String> {
+        // The cache's notes that say it failed (it never fails the run).
+        self.basis_notes()
+            .into_iter()
+            .filter(|n| n.contains("ignored") || n.contains("could not"))
+            .collect()
     }
     fn is_initialized(&self) -> bool {
         crate::model::Simulation::is_initialized(self)

@@ -61,7 +61,7 @@ impl Simulation {
                 return Err(parameter(format!(
                     "Model Exchange declares {} states ({n} reduced coordinates a fold) in modelDescription.xml, \
                      but these parameters give a basis of {} coordinates: keep model_dim, n_modes, \
-                     mesh_size, profile_file and the polyps at their defaults (or use Co-Simulation)",
+                     mesh_size, interface_size, profile_file and the polyps at their defaults (or use Co-Simulation)",
                     STATES.len(),
                     fold.n_coordinates()
                 )));

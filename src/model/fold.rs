@@ -16,14 +16,15 @@ use super::large_strain::{InPlaneLargeStrain, SettleError, SettleStats, StepOper
 use super::reduction::{BasisKind, ReducedBasis};
 use super::tension::{FibreSection, LayerTension};
 use crate::assembly::{
-    tet_matrices, tri_matrices, tri_section_matrices, DofMap, FoldMatrices, RegionMaterials,
+    condense_ties, tet_matrices, tri_matrices, tri_section_matrices, DofMap, FoldMatrices,
+    RegionMaterials,
 };
 use crate::element::tri3::ZModes;
 use crate::geometry::{LayerProfile, Polyp};
 use crate::glottis::Slices;
 use crate::material::FibreStress;
 use crate::mesh::{
-    fold_section, fold_tets, PolypMeshing, TetMesh, TriMesh, DEFAULT_POLYP_INTERVALS,
+    fold_section, fold_tets, PolypMeshing, TetMesh, Tie, TriMesh, DEFAULT_POLYP_INTERVALS,
 };
 use crate::modal::{z_layers, ApModel, Dim};
 use crate::solver::{
@@ -31,6 +32,7 @@ use crate::solver::{
 };
 use nalgebra::DMatrix;
 use std::ops::Range;
+use std::path::Path;
 use std::sync::Arc;
 
 /// Fraction of the thickness at which the probe node sits (near the superior
@@ -79,6 +81,10 @@ pub struct FoldSpec<'a> {
     /// Large deformation in the coronal plane with this stiffening constant b
     /// [-] (`large_strain.rs`); None: the linear section.
     pub large_strain: Option<f64>,
+    /// Spacing of the interface's medial nodes [m] (`interface_nodes`); 0: all of them.
+    pub interface_size: f64,
+    /// Directory of cached reduced bases (`basis_cache`); None: build every time.
+    pub basis_cache: Option<&'a Path>,
 }
 
 /// How a fold moves.
@@ -156,6 +162,8 @@ pub struct Fold {
     large_strain: Option<Arc<InPlaneLargeStrain>>,
     /// The large-strain force f(u*) the last generalized load carries.
     large_strain_force: Vec<f64>,
+    /// What the basis cache did (`ReducedBasis::build_cached`).
+    basis_note: Option<String>,
 }
 
 /// K̂(Δt) of a full-order fold as the large-strain Newton iteration sees it.
@@ -243,6 +251,34 @@ impl Fold {
                 (section, Some(tets), dofs, matrices)
             }
         };
+        // The fold-air interface: the medial nodes kept (`interface_nodes`), the
+        // others tied to the two kept ones beside them in their plane.
+        let xs: Vec<f64> = mesh
+            .medial_nodes
+            .iter()
+            .map(|&n| mesh.nodes[n][0])
+            .collect();
+        let kept = interface_nodes(&xs, spec.interface_size);
+        if kept.len() < xs.len() && spec.large_strain.is_some() {
+            return Err(
+                "large_deformation = true needs every medial node on the interface \
+                 (interface_size = 0 or at most the mesh's own spacing)"
+                    .into(),
+            );
+        }
+        let planes: Vec<&[usize]> = match &tets {
+            None => vec![&mesh.medial_nodes],
+            Some(t) => t.medial[1..t.levels - 1]
+                .iter()
+                .map(|p| p.as_slice())
+                .collect(),
+        };
+        let ties: Vec<Tie> = planes
+            .iter()
+            .flat_map(|plane| interface_ties(&xs, &kept, plane))
+            .collect();
+        let n_nodes = tets.as_ref().map_or(mesh.nodes.len(), |t| t.nodes.len());
+        let (dofs, matrices) = condense_ties(n_nodes, dofs, matrices, &ties);
         let prestress = [0, 1, 2].map(|i| spec.fibre[i].stress(spec.elongation));
         let k = matrices.stiffness_with_prestress(&prestress);
         // The 3D fold's factors fill 20–40 % less under METIS's nested dissection
@@ -259,16 +295,20 @@ impl Fold {
         };
         // The medial points: the section's medial nodes, or those of every
         // interior node plane of the 3D fold (the end planes are fixed).
+        // Each plane keeps the same medial nodes of the section (`interface_nodes`).
         let (medial_nodes, medial_ref, levels): (Vec<usize>, Vec<[f64; 2]>, Vec<f64>) = match &tets
         {
-            None => (
-                mesh.medial_nodes.clone(),
-                mesh.medial_nodes.iter().map(|&n| mesh.nodes[n]).collect(),
-                Vec::new(),
-            ),
+            None => {
+                let nodes: Vec<usize> = kept.iter().map(|&i| mesh.medial_nodes[i]).collect();
+                let coords = nodes.iter().map(|&n| mesh.nodes[n]).collect();
+                (nodes, coords, Vec::new())
+            }
             Some(t) => {
                 let inner = 1..t.levels - 1;
-                let nodes: Vec<usize> = t.medial[inner.clone()].iter().flatten().copied().collect();
+                let nodes: Vec<usize> = t.medial[inner.clone()]
+                    .iter()
+                    .flat_map(|plane| kept.iter().map(|&i| plane[i]))
+                    .collect();
                 let coords = nodes
                     .iter()
                     .map(|&n| [t.nodes[n][0], t.nodes[n][1]])
@@ -339,11 +379,19 @@ impl Fold {
             .map(|b| Arc::new(InPlaneLargeStrain::new(&mesh, &dofs, &spec.materials, l, b)));
         let tension = (spec.dynamic_tension && spec.reduced_modes.is_none())
             .then(|| LayerTension::full(&matrices.fibre, layer_area, &section));
+        let mut basis_note = None;
         let dynamics = match spec.reduced_modes {
             None => FoldDynamics::Full(integrator),
             Some((n_modes, kind)) => {
                 let loaded: Vec<usize> = medial_eqs.iter().flat_map(|e| [e[0], e[1]]).collect();
-                let basis = ReducedBasis::build(&mut integrator, &loaded, n_modes, kind)?;
+                let (basis, note) = ReducedBasis::build_cached(
+                    &mut integrator,
+                    &loaded,
+                    n_modes,
+                    kind,
+                    spec.basis_cache,
+                )?;
+                basis_note = note;
                 let layer_tension = spec.dynamic_tension.then(|| {
                     Arc::new(LayerTension::reduced(
                         &basis.psi,
@@ -385,7 +433,13 @@ impl Fold {
             stride,
             levels,
             length: l,
+            basis_note,
         })
+    }
+
+    /// What the basis cache did when this fold was built (None without one).
+    pub fn basis_note(&self) -> Option<&str> {
+        self.basis_note.as_deref()
     }
 
     /// The glottis's slices over this fold: `n_slices` sine-shaped slices for a
@@ -781,6 +835,54 @@ impl Fold {
     }
 }
 
+/// Which of the medial nodes at `xs` (increasing) carry the flow, its loads and
+/// contact: all of them for `spacing` 0, else the node nearest to each of n + 1
+/// equally spaced stations from the first node to the last, n = ⌈(last − first) /
+/// spacing⌉ as the section mesher counts its columns (so `spacing` = a mesh size
+/// keeps the medial stations of the mesh of that size), each node once. A reduced
+/// fold has one static vector per interface DOF and its step works on the
+/// interface nodes, so a spacing held fixed keeps its cost fixed as the mesh
+/// refines; the nodes between take no load and are free to move.
+pub fn interface_nodes(xs: &[f64], spacing: f64) -> Vec<usize> {
+    let all: Vec<usize> = (0..xs.len()).collect();
+    let (Some(&first), Some(&last)) = (xs.first(), xs.last()) else {
+        return all;
+    };
+    if spacing.is_nan() || spacing <= 0.0 || xs.len() < 3 {
+        return all;
+    }
+    let n = ((last - first) / spacing).ceil().max(1.0) as usize;
+    let mut kept: Vec<usize> = (0..=n)
+        .map(|k| {
+            let x = first + (last - first) * k as f64 / n as f64;
+            (0..xs.len())
+                .min_by(|&a, &b| (xs[a] - x).abs().total_cmp(&(xs[b] - x).abs()))
+                .expect("xs is not empty")
+        })
+        .collect();
+    kept.dedup();
+    kept
+}
+
+/// The ties of one plane's medial nodes (`plane`, in the section's order, at
+/// x = `xs`) that are not `kept`: each node's displacement the linear
+/// interpolation in x of the kept nodes on either side, so that the wetted
+/// surface between two interface nodes stays straight in its displacement.
+pub fn interface_ties(xs: &[f64], kept: &[usize], plane: &[usize]) -> Vec<Tie> {
+    kept.windows(2)
+        .flat_map(|w| {
+            let (a, b) = (w[0], w[1]);
+            (a + 1..b).map(move |i| {
+                let t = (xs[i] - xs[a]) / (xs[b] - xs[a]);
+                Tie {
+                    node: plane[i],
+                    masters: vec![(plane[a], 1.0 - t), (plane[b], t)],
+                }
+            })
+        })
+        .collect()
+}
+
 /// Row `i` of `a` times `x`.
 fn row_dot(a: &DMatrix<f64>, i: usize, x: &[f64]) -> f64 {
     (0..a.ncols()).map(|j| a[(i, j)] * x[j]).sum()
@@ -805,4 +907,40 @@ fn reduced_columns(basis: &ReducedBasis, inv: &[f64]) -> Vec<f64> {
         }
     }
     cols
+}
+
+#[cfg(test)]
+mod tests {
+    use super::interface_nodes;
+
+    fn columns(t: f64, h: f64) -> Vec<f64> {
+        // The section mesher's medial stations (`mesh_section`).
+        let nx = (t / h).ceil() as usize;
+        (0..=nx).map(|i| t * i as f64 / nx as f64).collect()
+    }
+
+    #[test]
+    fn a_zero_spacing_or_the_meshs_own_keeps_every_medial_node() {
+        let xs = columns(4.5e-3, 3e-4);
+        let all: Vec<usize> = (0..xs.len()).collect();
+        assert_eq!(interface_nodes(&xs, 0.0), all);
+        assert_eq!(interface_nodes(&xs, 3e-4), all);
+    }
+
+    #[test]
+    fn a_finer_mesh_keeps_one_node_near_each_station_of_the_coarser_one() {
+        let (coarse, fine) = (columns(4.5e-3, 3e-4), columns(4.5e-3, 1.5e-4));
+        let kept = interface_nodes(&fine, 3e-4);
+        assert_eq!(kept.len(), coarse.len());
+        assert_eq!((kept[0], *kept.last().unwrap()), (0, fine.len() - 1));
+        assert!(kept.windows(2).all(|w| w[0] < w[1]));
+        let step = fine[1] - fine[0];
+        for (&k, &x) in kept.iter().zip(&coarse) {
+            assert!(
+                (fine[k] - x).abs() <= 0.5 * step + 1e-15,
+                "{} vs {x}",
+                fine[k]
+            );
+        }
+    }
 }

@@ -1,6 +1,7 @@
 //! The vocal-fold model: parameters, one fold, the coupled pair, and a
 //! simulation run addressed by value reference.
 
+pub mod basis_cache;
 pub mod exchange;
 pub mod fold;
 pub mod large_strain;

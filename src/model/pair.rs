@@ -21,7 +21,7 @@ use crate::solver::{same_bits, CholeskyError, NewmarkError, NewmarkState, Raylei
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use std::fmt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// A slice counts as closed where its gap is ≤ 0 (penalty contact lets the
@@ -230,6 +230,7 @@ impl VocalFoldPair {
             }
         }
         let meshing_polyp = p.polyp_of(LEFT).or(p.polyp_of(RIGHT));
+        let cache = (!p.cache_dir.is_empty()).then(|| PathBuf::from(&p.cache_dir));
         let build = |side: usize| {
             Fold::build(&FoldSpec {
                 profile: &profile,
@@ -250,6 +251,8 @@ impl VocalFoldPair {
                     _ => None,
                 },
                 large_strain: p.large_deformation.then_some(p.strain_stiffening),
+                interface_size: p.interface_size,
+                basis_cache: cache.as_deref(),
             })
             .map_err(ModelError::Parameter)
         };

@@ -72,6 +72,8 @@ pub struct Parameters {
     pub model_dim: i32,
     /// 3D element length along z [m].
     pub z_size: f64,
+    /// Spacing of the fold-air interface's medial nodes [m]; 0: every medial node.
+    pub interface_size: f64,
     /// Couple through pressure waves instead of pressures.
     pub wave_ports: bool,
     /// Areas of the tube sections that meet the glottis below and above [m²].
@@ -81,6 +83,8 @@ pub struct Parameters {
     pub c_air: f64,
     /// Profile JSON path; empty for the default.
     pub profile_file: String,
+    /// Directory of cached reduced bases; empty: none.
+    pub cache_dir: String,
     /// A polyp on each fold (left, right) and its shape and material.
     pub polyp_on: [bool; 2],
     pub polyp: [Polyp; 2],
@@ -192,11 +196,13 @@ impl Default for Parameters {
             n_modes: 0,
             model_dim: 0,
             z_size: 0.0,
+            interface_size: 0.0,
             wave_ports: false,
             a_sub: 0.0,
             a_supra: 0.0,
             c_air: 0.0,
             profile_file: String::new(),
+            cache_dir: String::new(),
             polyp_on: [false; 2],
             polyp: [Polyp {
                 a: 0.0,
@@ -284,6 +290,7 @@ impl Parameters {
             vr::C_AIR => &mut self.c_air,
             vr::STRAIN_STIFFENING => &mut self.strain_stiffening,
             vr::Z_SIZE => &mut self.z_size,
+            vr::INTERFACE_SIZE => &mut self.interface_size,
             _ => {
                 if let Some((i, k)) = table_position(&LAYER_VRS, r) {
                     let m = &mut self.layers[i];
@@ -410,6 +417,7 @@ impl Parameters {
     pub fn set_string(&mut self, r: u32, value: &str) -> Result<(), ParamError> {
         match r {
             vr::PROFILE_FILE => self.profile_file = value.to_string(),
+            vr::CACHE_DIR => self.cache_dir = value.to_string(),
             _ => {
                 return Err(ParamError(format!(
                     "value reference {r} is not a string parameter"
@@ -420,7 +428,11 @@ impl Parameters {
     }
 
     pub fn get_string(&self, r: u32) -> Option<&str> {
-        (r == vr::PROFILE_FILE).then_some(self.profile_file.as_str())
+        match r {
+            vr::PROFILE_FILE => Some(self.profile_file.as_str()),
+            vr::CACHE_DIR => Some(self.cache_dir.as_str()),
+            _ => None,
+        }
     }
 
     /// The anterior–posterior model of the section.

@@ -12,10 +12,12 @@
 //! the fold already has. The basis is then diagonalised (M-orthonormal,
 //! Ψᵀ K Ψ = diag λ) so that each coordinate steps on its own.
 
+use super::basis_cache;
 use super::fold::MAX_DENSE_ENTRIES;
 use crate::assembly::SymMatrix;
 use crate::solver::{lowest_modes, lowest_modes_ordered, Newmark};
 use nalgebra::{DMatrix, SymmetricEigen};
+use std::path::Path;
 
 /// Relative size below which an M-eigenvalue of the added vectors counts as
 /// dependence (a static response already in the span): its direction is dropped.
@@ -151,6 +153,73 @@ impl ReducedBasis {
                 "reduced fold: a basis eigenvalue is {bad}; K must be positive definite"
             ));
         }
+        Ok(Self::from_parts(
+            psi,
+            lambda,
+            medial_eqs,
+            n_modes,
+            keep.len(),
+        ))
+    }
+
+    /// The basis of `build` with a cache (`basis_cache`): loaded from `dir` when
+    /// it holds this fold's basis, else built and stored there. The second value
+    /// says what happened to the cache, for the log (None without one).
+    pub fn build_cached(
+        integrator: &mut Newmark,
+        medial_eqs: &[usize],
+        n_modes: usize,
+        kind: BasisKind,
+        dir: Option<&Path>,
+    ) -> Result<(Self, Option<String>), String> {
+        let Some(dir) = dir else {
+            return Ok((Self::build(integrator, medial_eqs, n_modes, kind)?, None));
+        };
+        let key = basis_cache::key(
+            integrator.stiffness(),
+            integrator.mass(),
+            medial_eqs,
+            n_modes,
+            kind,
+        );
+        let ignored = match basis_cache::load(dir, &key, integrator.n()) {
+            Ok(Some(s)) => {
+                let note = format!(
+                    "reduced basis loaded from {}",
+                    basis_cache::path(dir, &key).display()
+                );
+                let basis = Self::from_parts(s.psi, s.lambda, medial_eqs, s.n_modes, s.n_static);
+                return Ok((basis, Some(note)));
+            }
+            Ok(None) => None,
+            Err(why) => Some(why),
+        };
+        let basis = Self::build(integrator, medial_eqs, n_modes, kind)?;
+        let stored = basis_cache::Stored {
+            psi: basis.psi.clone(),
+            lambda: basis.lambda.clone(),
+            n_modes: basis.n_modes,
+            n_static: basis.n_static,
+        };
+        let mut note = match basis_cache::store(dir, &key, &stored) {
+            Ok(file) => format!("reduced basis built and stored in {}", file.display()),
+            Err(e) => format!("reduced basis built; it could not be stored ({e})"),
+        };
+        if let Some(why) = ignored {
+            note = format!("cached basis ignored ({why}); {note}");
+        }
+        Ok((basis, Some(note)))
+    }
+
+    /// The basis Ψ, λ on a fold loaded at `medial_eqs`, with the rows and scales
+    /// the step reads.
+    fn from_parts(
+        psi: DMatrix<f64>,
+        lambda: Vec<f64>,
+        medial_eqs: &[usize],
+        n_modes: usize,
+        n_static: usize,
+    ) -> Self {
         let count = lambda.len();
         let medial = DMatrix::from_fn(medial_eqs.len(), count, |i, j| psi[(medial_eqs[i], j)]);
         let contact = DMatrix::from_fn(medial_eqs.len() / 2, count, |k, j| medial[(2 * k + 1, j)]);
@@ -164,15 +233,15 @@ impl ReducedBasis {
                 }
             })
             .collect();
-        Ok(Self {
+        Self {
             psi,
             lambda,
             medial,
             contact,
             reach,
             n_modes,
-            n_static: keep.len(),
-        })
+            n_static,
+        }
     }
 
     /// Number of reduced coordinates N.

@@ -144,6 +144,20 @@ impl Simulation {
         Ok(())
     }
 
+    /// What the reduced-basis cache did when the folds were built (`cache_dir`):
+    /// one line per basis built or loaded; empty without a cache or a model.
+    pub fn basis_notes(&self) -> Vec<String> {
+        let mut notes: Vec<String> = self
+            .run
+            .iter()
+            .flat_map(|r| r.pair.folds.iter().filter_map(|f| f.basis_note()))
+            .map(str::to_string)
+            .collect();
+        // A symmetric pair's folds share one basis and its note.
+        notes.dedup();
+        notes
+    }
+
     /// Advances by `h` seconds; on error the state is the one before the call.
     pub fn do_step(&mut self, h: f64) -> Result<(), ModelError> {
         let inputs = self.inputs;

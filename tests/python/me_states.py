@@ -49,9 +49,7 @@ def block(first_index):
 
 
 def render(xml):
-    # Variables before the old block keep their indices; the block moves to the end.
-    before_block = xml.split(BEGIN, 1)[0] if BEGIN in xml else xml.split('  </ModelVariables>', 1)[0]
-    first_old_state = len(re.findall(r'<ScalarVariable ', before_block)) + 1
+    # The block moves to the end of the variables.
     xml = re.sub(r'\n    ' + re.escape(BEGIN) + r'.*?' + re.escape(END) + r'\n', '\n', xml, flags=re.S)
     head, tail = xml.split('  </ModelVariables>', 1)
     count = len(re.findall(r'<ScalarVariable ', head))
@@ -63,7 +61,10 @@ def render(xml):
     xml = xml.replace('    </Outputs>', '    </Outputs>' + der_xml, 1)
     states = list(range(count + 1, count + 1 + 6 * N))
     init = re.search(r'<InitialUnknowns>(.*?)</InitialUnknowns>', xml, flags=re.S)
-    kept = [int(i) for i in re.findall(r'index="(\d+)"', init.group(1)) if int(i) < first_old_state]
+    # The other initial unknowns: every output and calculated parameter (FMI 2.0,
+    # 2.2.8), by their indices now (variables added before the block shift them).
+    tags = re.findall(r'<ScalarVariable [^>]*>', head)
+    kept = [k + 1 for k, t in enumerate(tags) if re.search(r'causality="(output|calculatedParameter)"', t)]
     body = ''.join(f'      <Unknown index="{i}"/>\n' for i in sorted(set(kept) | set(states)))
     xml = xml[:init.start(1)] + '\n' + body + '    ' + xml[init.end(1):]
     return xml

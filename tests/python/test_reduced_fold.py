@@ -53,3 +53,19 @@ def test_reduced_state_serializes_and_continues_bit_identically(fmu_path, tmp_pa
     b, _ = fmu_slaves.started(unpacked)
     ref, got = fmu_slaves.continued_from_serialized(a, b, [vr['Q'], vr['right.probe_uy']], 20, 10)
     assert got == ref
+
+
+def test_a_cached_basis_gives_the_same_run_through_the_fmu(fmu_path, tmp_path):
+    # cache_dir: the first instance builds and stores the basis, the second loads it;
+    # the flow is the same to the bit, and a corrupt file only costs a rebuild.
+    start = {'p_sub': 800.0, 'reduction': 1, 'cache_dir': str(tmp_path / 'bases')}
+    runs = [fmpy.simulate_fmu(fmu_path, stop_time=0.01, output_interval=1e-4, start_values=start)
+            for _ in range(2)]
+    files = list((tmp_path / 'bases').iterdir())
+    assert len(files) == 1 and files[0].name.startswith('basis-')
+    files[0].write_bytes(files[0].read_bytes()[:1000])
+    messages = []
+    runs.append(fmpy.simulate_fmu(fmu_path, stop_time=0.01, output_interval=1e-4, start_values=start,
+                                  logger=lambda *args: messages.append(args[-1])))
+    assert (runs[0]['Q'] == runs[1]['Q']).all() and (runs[0]['Q'] == runs[2]['Q']).all()
+    assert any(b'ignored' in m for m in messages), messages
