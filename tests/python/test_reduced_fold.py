@@ -1,43 +1,43 @@
-"""The reduced fold through the FMU (reduction = 1, Co-Simulation in FMPy) against the
-full-order default run at the same mesh and parameters, 800 Pa, over the last 0.15 s of
-0.3 s. The tolerances are issue 9's; what the basis does not meet is a known miss
-(strict xfail), measured in results/reduction/report.md (tests/python/reduction_study.py)."""
+"""The reduced fold through the FMU (Co-Simulation in FMPy) against the full-order run at
+the same mesh and parameters, over the last 0.15 s of 0.3 s, at 800 Pa and at two other
+pressures of the default fold's regular window (725-850 Pa: 700 Pa rests, 900 Pa is
+irregular). The basis is the one README's table chose for results, Craig-Bampton with 160
+modes (results/reduction/report-2.md, tests/python/reduction_study.py --reduction 2
+--pressures 750 800 850); the tolerances are issue 9's."""
 import fmpy
 import pytest
 
 from analysis import source_metrics
 
-N_MODES = 80
+REDUCTION, N_MODES = 2, 160
+PRESSURES = (750.0, 800.0, 850.0)
 TOLERANCE = {'F0_Hz': 0.01, 'mean_flow_cm3_s': 0.02, 'ac_flow_cm3_s': 0.03, 'mfdr_L_s2': 0.05}
-KNOWN_MISSES = {
-    'ac_flow_cm3_s': 'at 80 modes the reduced fold has 3.8-3.9 % less AC flow (results/reduction/report.md); '
-                     'the limit cycle near the onset is sensitive to the truncated medial dynamics',
-}
 
 
 @pytest.fixture(scope='module')
-def reduced_run(fmu_path):
-    return fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
-                             start_values={'p_sub': 800.0, 'reduction': 1, 'n_modes': N_MODES})
+def metrics(fmu_path, default_run):
+    out = {}
+    for p in PRESSURES:
+        full = default_run if p == 800.0 else fmpy.simulate_fmu(
+            fmu_path, stop_time=0.3, output_interval=1e-4, start_values={'p_sub': p})
+        reduced = fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
+                                    start_values={'p_sub': p, 'reduction': REDUCTION, 'n_modes': N_MODES})
+        out[p] = source_metrics(full, 0.15), source_metrics(reduced, 0.15)
+    return out
 
 
-@pytest.fixture(scope='module')
-def metrics(default_run, reduced_run):
-    return source_metrics(default_run, 0.15), source_metrics(reduced_run, 0.15)
-
-
+@pytest.mark.parametrize('p_sub', PRESSURES)
 @pytest.mark.parametrize('measure', sorted(TOLERANCE))
-def test_reduced_fold_matches_the_full_order_fold(measure, metrics, request):
-    if measure in KNOWN_MISSES:
-        request.node.add_marker(pytest.mark.xfail(strict=True, reason=KNOWN_MISSES[measure]))
-    full, reduced = metrics
+def test_reduced_fold_matches_the_full_order_fold(measure, p_sub, metrics):
+    full, reduced = metrics[p_sub]
     assert full['cycles'] >= 20 and reduced['cycles'] >= 20, 'both should phonate'
     err = reduced[measure] / full[measure] - 1.0
     assert abs(err) <= TOLERANCE[measure], f'{measure}: {reduced[measure]:.4g} vs {full[measure]:.4g} ({err:+.2%})'
 
 
-def test_reduced_closed_quotient_matches(metrics):
-    full, reduced = metrics
+@pytest.mark.parametrize('p_sub', PRESSURES)
+def test_reduced_closed_quotient_matches(p_sub, metrics):
+    full, reduced = metrics[p_sub]
     assert abs(reduced['closed_quotient'] - full['closed_quotient']) <= 0.03
 
 
