@@ -105,7 +105,11 @@ fn cached_run(cache: Option<&std::path::Path>) -> (Vec<[f64; 4]>, Vec<String>) {
             .unwrap();
     }
     sim.initialize().unwrap();
-    let notes = sim.basis_notes();
+    let notes = sim
+        .basis_notes()
+        .into_iter()
+        .map(|n| format!("{}{}", if n.warning { "warning: " } else { "" }, n.message))
+        .collect();
     (common::record(&mut sim, 0.02, 1e-4), notes)
 }
 
@@ -116,9 +120,15 @@ fn a_cached_basis_gives_the_uncached_run_to_the_bit_and_a_bad_file_is_rebuilt() 
     let (plain, none) = cached_run(None);
     assert!(none.is_empty());
     let (built, notes) = cached_run(Some(&dir));
-    assert!(notes.len() == 1 && notes[0].contains("stored"), "{notes:?}");
+    assert!(
+        notes.len() == 1 && notes[0].starts_with("reduced basis built and stored"),
+        "{notes:?}"
+    );
     let (loaded, notes) = cached_run(Some(&dir));
-    assert!(notes.len() == 1 && notes[0].contains("loaded"), "{notes:?}");
+    assert!(
+        notes.len() == 1 && notes[0].starts_with("reduced basis loaded"),
+        "{notes:?}"
+    );
     assert_eq!(plain, built);
     assert_eq!(
         plain, loaded,
@@ -137,7 +147,7 @@ fn a_cached_basis_gives_the_uncached_run_to_the_bit_and_a_bad_file_is_rebuilt() 
     std::fs::write(&file, &bytes).unwrap();
     let (rebuilt, notes) = cached_run(Some(&dir));
     assert!(
-        notes[0].contains("ignored") && notes[0].contains("checksum"),
+        notes[0].starts_with("warning: cached basis ignored") && notes[0].contains("checksum"),
         "{notes:?}"
     );
     assert_eq!(plain, rebuilt);
@@ -148,7 +158,10 @@ fn a_cached_basis_gives_the_uncached_run_to_the_bit_and_a_bad_file_is_rebuilt() 
     // A directory that cannot be made: reported, and the run goes on.
     let blocked = file.join("below-a-file");
     let (unwritten, notes) = cached_run(Some(&blocked));
-    assert!(notes[0].contains("could not be stored"), "{notes:?}");
+    assert!(
+        notes[0].starts_with("warning: ") && notes[0].contains("could not be stored"),
+        "{notes:?}"
+    );
     assert_eq!(plain, unwritten);
     std::fs::remove_dir_all(&dir).unwrap();
 }

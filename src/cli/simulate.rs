@@ -98,7 +98,7 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
     sim.initialize()?;
     if !a.quiet {
         for note in sim.basis_notes() {
-            eprintln!("{note}");
+            eprintln!("{}", note.message);
         }
     }
     let outputs: Vec<_> = VARIABLES

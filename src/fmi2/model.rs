@@ -138,7 +138,7 @@ impl FmuModel for crate::model::Simulation {
         crate::model::Simulation::initialize(self).map_err(|e| e.to_string())?;
         let mut line = format!("initialized with {} free DOFs", self.n_dofs().unwrap_or(0));
         for note in self.basis_notes() {
-            line += &format!("; {note}");
+            line += &format!("; {}", note.message);
         }
         Ok(line)
     }
@@ -146,7 +146,8 @@ impl FmuModel for crate::model::Simulation {
         // The cache's notes that say it failed (it never fails the run).
         self.basis_notes()
             .into_iter()
-            .filter(|n| n.contains("ignored") || n.contains("could not"))
+            .filter(|n| n.warning)
+            .map(|n| n.message)
             .collect()
     }
     fn is_initialized(&self) -> bool {

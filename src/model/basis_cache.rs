@@ -22,6 +22,14 @@ const FORMAT_VERSION: u32 = 1;
 /// Magic, version, key, four u64 sizes.
 const HEADER: usize = 8 + 4 + 32 + 4 * 8;
 
+/// What the cache did for one basis, for the log: `warning` when it failed (a
+/// file ignored, or one that could not be written), which never fails the run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CacheNote {
+    pub message: String,
+    pub warning: bool,
+}
+
 /// The identity of a basis: the SHA-256 of its build's inputs.
 pub type Key = [u8; 32];
 

@@ -12,6 +12,7 @@
 //! displacements and forces, and contact reaches the fold only through its
 //! medial flexibility (`response`), never through the integrator's state.
 
+use super::basis_cache::CacheNote;
 use super::large_strain::{InPlaneLargeStrain, SettleError, SettleStats, StepOperator};
 use super::reduction::{BasisKind, ReducedBasis};
 use super::tension::{FibreSection, LayerTension};
@@ -163,7 +164,7 @@ pub struct Fold {
     /// The large-strain force f(u*) the last generalized load carries.
     large_strain_force: Vec<f64>,
     /// What the basis cache did (`ReducedBasis::build_cached`).
-    basis_note: Option<String>,
+    basis_note: Option<CacheNote>,
 }
 
 /// K̂(Δt) of a full-order fold as the large-strain Newton iteration sees it.
@@ -438,8 +439,8 @@ impl Fold {
     }
 
     /// What the basis cache did when this fold was built (None without one).
-    pub fn basis_note(&self) -> Option<&str> {
-        self.basis_note.as_deref()
+    pub fn basis_note(&self) -> Option<&CacheNote> {
+        self.basis_note.as_ref()
     }
 
     /// The glottis's slices over this fold: `n_slices` sine-shaped slices for a

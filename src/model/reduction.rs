@@ -171,7 +171,7 @@ impl ReducedBasis {
         n_modes: usize,
         kind: BasisKind,
         dir: Option<&Path>,
-    ) -> Result<(Self, Option<String>), String> {
+    ) -> Result<(Self, Option<basis_cache::CacheNote>), String> {
         let Some(dir) = dir else {
             return Ok((Self::build(integrator, medial_eqs, n_modes, kind)?, None));
         };
@@ -184,10 +184,13 @@ impl ReducedBasis {
         );
         let ignored = match basis_cache::load(dir, &key, integrator.n()) {
             Ok(Some(s)) => {
-                let note = format!(
-                    "reduced basis loaded from {}",
-                    basis_cache::path(dir, &key).display()
-                );
+                let note = basis_cache::CacheNote {
+                    message: format!(
+                        "reduced basis loaded from {}",
+                        basis_cache::path(dir, &key).display()
+                    ),
+                    warning: false,
+                };
                 let basis = Self::from_parts(s.psi, s.lambda, medial_eqs, s.n_modes, s.n_static);
                 return Ok((basis, Some(note)));
             }
@@ -201,14 +204,21 @@ impl ReducedBasis {
             n_modes: basis.n_modes,
             n_static: basis.n_static,
         };
-        let mut note = match basis_cache::store(dir, &key, &stored) {
-            Ok(file) => format!("reduced basis built and stored in {}", file.display()),
-            Err(e) => format!("reduced basis built; it could not be stored ({e})"),
+        let (mut message, mut warning) = match basis_cache::store(dir, &key, &stored) {
+            Ok(file) => (
+                format!("reduced basis built and stored in {}", file.display()),
+                false,
+            ),
+            Err(e) => (
+                format!("reduced basis built; it could not be stored ({e})"),
+                true,
+            ),
         };
         if let Some(why) = ignored {
-            note = format!("cached basis ignored ({why}); {note}");
+            message = format!("cached basis ignored ({why}); {message}");
+            warning = true;
         }
-        Ok((basis, Some(note)))
+        Ok((basis, Some(basis_cache::CacheNote { message, warning })))
     }
 
     /// The basis Ψ, λ on a fold loaded at `medial_eqs`, with the rows and scales

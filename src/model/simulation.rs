@@ -3,6 +3,7 @@
 //! drive the model through this type, so their results are the same by
 //! construction.
 
+use super::basis_cache::CacheNote;
 use super::pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};
 use super::params::{ParamError, Parameters, LEFT, RIGHT};
 use crate::model_description::{find, vr, VarType};
@@ -146,12 +147,12 @@ impl Simulation {
 
     /// What the reduced-basis cache did when the folds were built (`cache_dir`):
     /// one line per basis built or loaded; empty without a cache or a model.
-    pub fn basis_notes(&self) -> Vec<String> {
-        let mut notes: Vec<String> = self
+    pub fn basis_notes(&self) -> Vec<CacheNote> {
+        let mut notes: Vec<CacheNote> = self
             .run
             .iter()
             .flat_map(|r| r.pair.folds.iter().filter_map(|f| f.basis_note()))
-            .map(str::to_string)
+            .cloned()
             .collect();
         // A symmetric pair's folds share one basis and its note.
         notes.dedup();
