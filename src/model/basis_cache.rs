@@ -134,6 +134,10 @@ fn decode(bytes: &[u8], key: &Key, n: usize) -> Result<Stored, String> {
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
         .collect();
     let (lambda, psi) = floats.split_at(count);
+    // What a basis build could never give (its checks refuse it) is not loaded either.
+    if !lambda.iter().all(|l| l.is_finite() && *l > 0.0) || !psi.iter().all(|v| v.is_finite()) {
+        return Err("it holds non-finite values or a non-positive eigenvalue".into());
+    }
     Ok(Stored {
         psi: DMatrix::from_column_slice(rows, count, psi),
         lambda: lambda.to_vec(),
@@ -213,7 +217,7 @@ mod tests {
     }
 
     #[test]
-    fn a_truncated_or_altered_file_is_refused_with_the_reason() {
+    fn a_truncated_altered_or_impossible_file_is_refused_with_the_reason() {
         let d = dir("corrupt");
         let key = [9u8; 32];
         let file = store(&d, &key, &basis()).unwrap();
@@ -227,6 +231,14 @@ mod tests {
             },
             b"not a basis".to_vec(),
             Vec::new(),
+            {
+                // A well-formed file whose λ₀ is −1 and whose checksum matches.
+                let mut b = good[..good.len() - 4].to_vec();
+                b[HEADER..HEADER + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
+                let crc = crc32fast::hash(&b);
+                b.extend_from_slice(&crc.to_le_bytes());
+                b
+            },
         ]
         .into_iter()
         .enumerate()
