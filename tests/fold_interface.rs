@@ -6,7 +6,9 @@
 //!   untied fold with the same ties imposed by Lagrange multipliers on its own
 //!   flexibility (a second method);
 //! - a reduced fold's basis (one static vector per interface DOF) keeps its size
-//!   as the mesh refines under a fixed interface, and grows without it.
+//!   as the mesh refines under a fixed interface, and grows without it;
+//! - the run on such a fold that found the contact iteration's missing force floor
+//!   goes through (it fails at step 4128 without the floor).
 
 use nalgebra::{DMatrix, DVector};
 use vocalfold::model::fold::interface_nodes;
@@ -120,4 +122,25 @@ fn large_deformation_is_refused_with_a_coarser_interface() {
     sim.set_boolean(vr::LARGE_DEFORMATION, true).unwrap();
     let e = sim.initialize().unwrap_err().to_string();
     assert!(e.contains("interface_size"), "{e}");
+}
+
+#[test]
+fn a_barely_touching_node_does_not_stop_the_contact_iteration() {
+    // The run that found it: the reduced fold at the fine mesh with the default
+    // interface, stepped as `vocalfold bench` steps (0.02 s, then one Δt at a time).
+    // At t = 0.1136 s a node touches with a force of about 1e-9 N and the Newton
+    // iteration crossed the penalty's kink back and forth with a residual of
+    // 2.6e-18 N until it gave up; a femtonewton residual now counts as converged.
+    let mut sim = Simulation::new(None);
+    sim.set_real(vr::MESH_SIZE, 1.35e-4).unwrap();
+    sim.set_real(vr::INTERFACE_SIZE, DEFAULT_MESH).unwrap();
+    sim.set_integer(vr::REDUCTION, 1).unwrap();
+    sim.initialize().unwrap();
+    let dt = sim.params.dt;
+    sim.do_step(0.02).unwrap();
+    for k in 0..((0.1 / dt).round() as usize) {
+        if let Err(e) = sim.do_step(dt) {
+            panic!("step {k}: {e}");
+        }
+    }
 }
