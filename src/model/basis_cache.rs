@@ -148,19 +148,26 @@ fn decode(bytes: &[u8], key: &Key, n: usize) -> Result<Stored, String> {
 
 /// Writes the basis of `key` into `dir` (created if needed) through a temporary
 /// file renamed into place, so that a reader never sees half a file.
-pub fn store(dir: &Path, key: &Key, basis: &Stored) -> Result<PathBuf, String> {
+pub fn store(
+    dir: &Path,
+    key: &Key,
+    psi: &DMatrix<f64>,
+    lambda: &[f64],
+    n_modes: usize,
+    n_static: usize,
+) -> Result<PathBuf, String> {
     let file = path(dir, key);
     let fail = |e: std::io::Error| format!("{}: {e}", file.display());
     fs::create_dir_all(dir).map_err(fail)?;
-    let (rows, count) = basis.psi.shape();
+    let (rows, count) = psi.shape();
     let mut body = Vec::with_capacity(HEADER + 8 * count * (rows + 1) + 4);
     body.extend_from_slice(MAGIC);
     body.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     body.extend_from_slice(key);
-    for v in [rows, count, basis.n_modes, basis.n_static] {
+    for v in [rows, count, n_modes, n_static] {
         body.extend_from_slice(&(v as u64).to_le_bytes());
     }
-    for v in basis.lambda.iter().chain(basis.psi.as_slice()) {
+    for v in lambda.iter().chain(psi.as_slice()) {
         body.extend_from_slice(&v.to_le_bytes());
     }
     let crc = crc32fast::hash(&body);
@@ -183,6 +190,11 @@ pub fn store(dir: &Path, key: &Key, basis: &Stored) -> Result<PathBuf, String> {
 mod tests {
     use super::*;
 
+    fn store_basis(dir: &Path, key: &Key) -> PathBuf {
+        let b = basis();
+        store(dir, key, &b.psi, &b.lambda, b.n_modes, b.n_static).unwrap()
+    }
+
     fn basis() -> Stored {
         Stored {
             psi: DMatrix::from_fn(5, 3, |i, j| (i as f64 + 1.0) * 0.1 - j as f64),
@@ -203,7 +215,7 @@ mod tests {
         let d = dir("roundtrip");
         let key = [7u8; 32];
         assert!(load(&d, &key, 5).unwrap().is_none(), "no file yet");
-        store(&d, &key, &basis()).unwrap();
+        store_basis(&d, &key);
         let back = load(&d, &key, 5).unwrap().unwrap();
         assert_eq!(back.psi, basis().psi);
         assert_eq!(back.lambda, basis().lambda);
@@ -220,7 +232,7 @@ mod tests {
     fn a_truncated_altered_or_impossible_file_is_refused_with_the_reason() {
         let d = dir("corrupt");
         let key = [9u8; 32];
-        let file = store(&d, &key, &basis()).unwrap();
+        let file = store_basis(&d, &key);
         let good = fs::read(&file).unwrap();
         for (i, bad) in [
             good[..good.len() - 9].to_vec(),

@@ -252,8 +252,9 @@ impl Fold {
                 (section, Some(tets), dofs, matrices)
             }
         };
-        // The fold-air interface: the medial nodes kept (`interface_nodes`), the
-        // others tied to the two kept ones beside them in their plane.
+        // The fold-air interface: the medial nodes kept (`interface_nodes`) in the
+        // section or in every interior node plane of the 3D fold, the others tied
+        // to the two kept ones beside them in their plane.
         let xs: Vec<f64> = mesh
             .medial_nodes
             .iter()
@@ -294,28 +295,24 @@ impl Fold {
             dofs.eq(n, c)
                 .ok_or("a medial node is fixed; the mesh is degenerate".to_string())
         };
-        // The medial points: the section's medial nodes, or those of every
-        // interior node plane of the 3D fold (the end planes are fixed).
-        // Each plane keeps the same medial nodes of the section (`interface_nodes`).
-        let (medial_nodes, medial_ref, levels): (Vec<usize>, Vec<[f64; 2]>, Vec<f64>) = match &tets
-        {
-            None => {
-                let nodes: Vec<usize> = kept.iter().map(|&i| mesh.medial_nodes[i]).collect();
-                let coords = nodes.iter().map(|&n| mesh.nodes[n]).collect();
-                (nodes, coords, Vec::new())
-            }
-            Some(t) => {
-                let inner = 1..t.levels - 1;
-                let nodes: Vec<usize> = t.medial[inner.clone()]
-                    .iter()
-                    .flat_map(|plane| kept.iter().map(|&i| plane[i]))
-                    .collect();
-                let coords = nodes
+        // The medial points: the interface nodes of the section, or of every
+        // interior node plane of the 3D fold (the end planes are fixed), plane by plane.
+        let medial_nodes: Vec<usize> = planes
+            .iter()
+            .flat_map(|plane| kept.iter().map(|&i| plane[i]))
+            .collect();
+        let (medial_ref, levels): (Vec<[f64; 2]>, Vec<f64>) = match &tets {
+            None => (
+                medial_nodes.iter().map(|&n| mesh.nodes[n]).collect(),
+                Vec::new(),
+            ),
+            Some(t) => (
+                medial_nodes
                     .iter()
                     .map(|&n| [t.nodes[n][0], t.nodes[n][1]])
-                    .collect();
-                (nodes, coords, t.zs[inner].to_vec())
-            }
+                    .collect(),
+                t.zs[1..t.levels - 1].to_vec(),
+            ),
         };
         let medial_eqs = medial_nodes
             .iter()

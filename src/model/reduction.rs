@@ -198,13 +198,15 @@ impl ReducedBasis {
             Err(why) => Some(why),
         };
         let basis = Self::build(integrator, medial_eqs, n_modes, kind)?;
-        let stored = basis_cache::Stored {
-            psi: basis.psi.clone(),
-            lambda: basis.lambda.clone(),
-            n_modes: basis.n_modes,
-            n_static: basis.n_static,
-        };
-        let (mut message, mut warning) = match basis_cache::store(dir, &key, &stored) {
+        let stored = basis_cache::store(
+            dir,
+            &key,
+            &basis.psi,
+            &basis.lambda,
+            basis.n_modes,
+            basis.n_static,
+        );
+        let (mut message, mut warning) = match stored {
             Ok(file) => (
                 format!("reduced basis built and stored in {}", file.display()),
                 false,
