@@ -265,9 +265,13 @@ pub fn solve_flow(
     sol.x_sep = dir * s_sep;
 
     let visc = 12.0 * params.mu / l;
-    for i in 1..n {
-        sol.resistance[i] =
-            sol.resistance[i - 1] + visc * inv_cube_integral(s[i] - s[i - 1], hs[i - 1], hs[i]);
+    // The resistance along the channel, where the Poiseuille loss is on (only
+    // `pressure_near` with `viscous` reads it).
+    if params.viscous {
+        for i in 1..n {
+            sol.resistance[i] =
+                sol.resistance[i - 1] + visc * inv_cube_integral(s[i] - s[i - 1], hs[i - 1], hs[i]);
+        }
     }
     let r_v = if params.viscous {
         let (i, h_at) = sol.locate(s_sep, &mut 0);

@@ -206,16 +206,19 @@ impl Instance {
             }
         }
         // Step from the model's own time so that rounding in t cannot accumulate.
-        let kept = format!("; the state at t = {now} s is kept");
+        // Written only on an error (a `format!` costs about as much as a fast step).
+        let kept = || format!("; the state at t = {now} s is kept");
         match self.sim.do_step(h) {
             Ok(()) => Ok(Status::Ok),
-            Err(StepError::Invalid(m)) => Err(CallError::Error(format!("from t = {now} s: {m}{kept}"))),
+            Err(StepError::Invalid(m)) => {
+                Err(CallError::Error(format!("from t = {now} s: {m}{}", kept())))
+            }
             Err(StepError::Recoverable(m)) => Err(CallError::Discard {
-                message: format!("from t = {now} s: {m}{kept}; roll back (fmi2SetFMUstate) and retry with a smaller step"),
+                message: format!("from t = {now} s: {m}{}; roll back (fmi2SetFMUstate) and retry with a smaller step", kept()),
                 terminated: false,
             }),
             Err(StepError::Final(m)) => Err(CallError::Discard {
-                message: format!("from t = {now} s: {m}{kept}; the simulation cannot go on (fmi2Terminated)"),
+                message: format!("from t = {now} s: {m}{}; the simulation cannot go on (fmi2Terminated)", kept()),
                 terminated: true,
             }),
         }

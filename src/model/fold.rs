@@ -579,8 +579,7 @@ impl Fold {
             }
             FoldDynamics::Reduced { basis, tension, .. } => {
                 // Ψ_mᵀ f_m, then the per-layer fibre-stress growth in reduced coordinates.
-                out.fill(0.0);
-                dense::mul_transpose_add(basis.medial.as_slice(), medial, out);
+                dense::mul(basis.medial_t.as_slice(), out.len(), medial, out);
                 if let Some(t) = tension {
                     t.add_forces(u, out, &mut self.work);
                 }
@@ -656,15 +655,13 @@ impl Fold {
     }
 
     /// The largest |displacement| of a DOF the state moves, and where, for the
-    /// blow-up check: every DOF of a full fold, the medial nodes of a reduced one.
-    /// Returns (|u| max [m], its equation; `describe_equation` names it).
-    pub fn max_displacement(&self, u: &[f64]) -> (f64, usize) {
+    /// blow-up check: every DOF of a full fold, the medial nodes of a reduced one
+    /// (`medial`: its medial displacements at `u`). Returns (|u| max [m], its equation; `describe_equation` names it).
+    pub fn max_displacement(&self, u: &[f64], medial: &[f64]) -> (f64, usize) {
         let (eq, umax) = match &self.dynamics {
             FoldDynamics::Full(_) => largest(u.iter().cloned()),
             FoldDynamics::Reduced { .. } => {
-                let mut d = Vec::new();
-                self.medial_displacements(u, &mut d);
-                let (k, v) = largest(d.into_iter());
+                let (k, v) = largest(medial.iter().cloned());
                 (self.medial_eqs[k / 2][k % 2], v)
             }
         };
@@ -710,17 +707,10 @@ impl Fold {
         }
     }
 
-    /// Probe displacement (u_x, u_y) at mid-length [m].
-    pub fn probe(&self, u: &[f64]) -> [f64; 2] {
-        match &self.dynamics {
-            FoldDynamics::Full(_) => {
-                let e = self.medial_eqs[self.probe];
-                [u[e[0]], u[e[1]]]
-            }
-            FoldDynamics::Reduced { basis, .. } => {
-                [0, 1].map(|c| row_dot(&basis.medial, 2 * self.probe + c, u))
-            }
-        }
+    /// Probe displacement (u_x, u_y) at mid-length [m], from the medial
+    /// displacements `d` (`medial_displacements`).
+    pub fn probe(&self, d: &[f64]) -> [f64; 2] {
+        [d[2 * self.probe], d[2 * self.probe + 1]]
     }
 
     /// Adds the nodal forces of the pressure on the wetted medial segments of one
@@ -882,10 +872,6 @@ pub fn interface_ties(xs: &[f64], kept: &[usize], plane: &[usize]) -> Vec<Tie> {
 }
 
 /// Row `i` of `a` times `x`.
-fn row_dot(a: &DMatrix<f64>, i: usize, x: &[f64]) -> f64 {
-    (0..a.ncols()).map(|j| a[(i, j)] * x[j]).sum()
-}
-
 /// (index, value) of the largest |value|.
 fn largest(values: impl Iterator<Item = f64>) -> (usize, f64) {
     values.enumerate().fold(

@@ -5,6 +5,7 @@ pub mod basis_cache;
 pub mod exchange;
 pub mod fold;
 pub mod large_strain;
+pub mod medial_cache;
 pub mod onset;
 pub mod pair;
 pub mod params;

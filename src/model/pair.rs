@@ -7,6 +7,7 @@
 
 use super::fold::{Fold, FoldSpec, Response};
 use super::large_strain::SettleError;
+use super::medial_cache::MedialCache;
 use super::params::{Parameters, LEFT, RIGHT};
 use super::reduction::BasisKind;
 use crate::contact::ContactLaw;
@@ -17,7 +18,7 @@ use crate::glottis::{
     PortImpedances, Slices,
 };
 use crate::input_file::resolve;
-use crate::solver::{same_bits, CholeskyError, NewmarkError, NewmarkState, Rayleigh};
+use crate::solver::{all_finite, same_bits, CholeskyError, NewmarkError, NewmarkState, Rayleigh};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -79,11 +80,28 @@ pub struct Outputs {
 }
 
 /// Everything that evolves in time: the whole integrator history.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct PairState {
     /// Model time [s].
     pub time: f64,
     pub folds: [NewmarkState; 2],
+}
+
+/// By hand, so that `clone_from` reuses the vectors (`NewmarkState`).
+impl Clone for PairState {
+    fn clone(&self) -> Self {
+        Self {
+            time: self.time,
+            folds: self.folds.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, other: &Self) {
+        self.time = other.time;
+        let [a, b] = &mut self.folds;
+        a.clone_from(&other.folds[0]);
+        b.clone_from(&other.folds[1]);
+    }
 }
 
 /// Most block Gauss–Seidel sweeps between contact and the large-strain force in
@@ -158,8 +176,9 @@ pub struct VocalFoldPair {
     channels: Vec<ChannelBuffers>,
     /// The flow of the last geometry `flow` solved (its buffers reused).
     glottal: GlottalFlow,
-    /// Medial (U, V) displacements of each fold, node-major (filled by `flow`).
-    medial: [Vec<f64>; 2],
+    /// Medial (U, V) displacements of each fold, node-major, at the state last
+    /// asked for (`flow`, the contact coordinates, the blow-up check, the probe).
+    medial: [MedialCache; 2],
     /// Medial nodal forces of the flow, node-major, and each fold's generalized load.
     medial_forces: [Vec<f64>; 2],
     forces: [Vec<f64>; 2],
@@ -177,6 +196,33 @@ pub struct VocalFoldPair {
     ports: Option<PortImpedances>,
     /// The geometry predicted at t + Δt whose loads drive the step (only u is used).
     predicted: PairState,
+    /// `advance`'s working copy of the state (its vectors kept between calls).
+    working: PairState,
+}
+
+/// The medial displacements of fold `side` at `u` (`MedialCache`); the right fold
+/// of a symmetric pair (`shared`) at the left's u to the bit takes the left's.
+fn medial_of<'a>(
+    medial: &'a mut [MedialCache; 2],
+    folds: &[Fold; 2],
+    shared: bool,
+    side: usize,
+    u: &[f64],
+) -> &'a [f64] {
+    if side == RIGHT && shared && medial[LEFT].holds(u) {
+        let [l, r] = medial;
+        r.copy_from(l);
+        return r.last();
+    }
+    medial[side].at(&folds[side], u)
+}
+
+/// The contact coordinates (each medial node's V, where contact acts) from the
+/// medial (U, V) displacements `d`, node-major.
+fn contact_of_medial(d: &[f64], out: &mut [f64]) {
+    for (o, uv) in out.iter_mut().zip(d.chunks_exact(2)) {
+        *o = uv[1];
+    }
 }
 
 fn empty_state() -> PairState {
@@ -347,7 +393,7 @@ impl VocalFoldPair {
             slices,
             folds,
             surfaces: [0, 1].map(|_| vec![Vec::new(); n_slices]),
-            medial: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
+            medial: Default::default(),
             medial_forces: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
             forces,
             coords: [vec![0.0; n], vec![0.0; n]],
@@ -360,6 +406,7 @@ impl VocalFoldPair {
                 z_supra: p.rho_air * p.c_air / p.a_supra,
             }),
             predicted: empty_state(),
+            working: empty_state(),
         })
     }
 
@@ -379,24 +426,26 @@ impl VocalFoldPair {
 
     /// The flow for the geometry of `s` and the given inputs (channels of every slice).
     pub fn flow(&mut self, s: &PairState, inputs: &Inputs) -> &GlottalFlow {
-        let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
-        self.flow_of(s, inputs, mirrored)
-    }
-
-    /// `flow`, told whether the folds of `s` are mirrored (`mirrored`).
-    fn flow_of(&mut self, s: &PairState, inputs: &Inputs, mirrored: bool) -> &GlottalFlow {
-        self.folds[LEFT].medial_displacements(&s.folds[LEFT].u, &mut self.medial[LEFT]);
-        if mirrored {
-            let [l, r] = &mut self.medial;
-            r.clone_from(l);
-        } else {
-            self.folds[RIGHT].medial_displacements(&s.folds[RIGHT].u, &mut self.medial[RIGHT]);
+        // A mirrored right fold (u the left's to the bit) takes the left's.
+        for side in [LEFT, RIGHT] {
+            medial_of(
+                &mut self.medial,
+                &self.folds,
+                self.shared,
+                side,
+                &s.folds[side].u,
+            );
         }
+        // Mirror-symmetric folds (one fold's matrices and mesh, u equal to the bit)
+        // have one surface: the right's is not made (`compute_forces` reads only
+        // the left's then).
+        let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
+        let sides: &[usize] = if mirrored { &[LEFT] } else { &[LEFT, RIGHT] };
         for j in 0..self.slices.len() {
             let sj = self.slices.shape[j];
-            for side in [LEFT, RIGHT] {
+            for &side in sides {
                 self.folds[side].medial_at(
-                    &self.medial[side],
+                    self.medial[side].last(),
                     j,
                     sj,
                     self.y_shift,
@@ -404,7 +453,8 @@ impl VocalFoldPair {
                 );
             }
             let ch = &mut self.channels[j];
-            glottal_gap(&self.surfaces[LEFT][j], &self.surfaces[RIGHT][j], ch);
+            let right = if mirrored { LEFT } else { RIGHT };
+            glottal_gap(&self.surfaces[LEFT][j], &self.surfaces[right][j], ch);
         }
         let (p_sub, p_supra) = match &self.ports {
             Some(ports) => resolve_port_pressures(
@@ -436,7 +486,7 @@ impl VocalFoldPair {
         // A symmetric pair in mirror-symmetric motion: the right fold's load is the left's.
         let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
         // `flow` leaves the medial surfaces of `s` in `self.surfaces`.
-        self.flow_of(s, inputs, mirrored);
+        self.flow(s, inputs);
         let smooth = self.smooth_separation;
         for side in if mirrored {
             &[LEFT][..]
@@ -494,12 +544,9 @@ impl VocalFoldPair {
     /// Contact coordinates Δ = v_L + v_R of the medial node pairs for u of both
     /// folds, into `self.delta`.
     fn gap_coordinates(&mut self, u: [&[f64]; 2]) {
-        self.folds[LEFT].contact_coordinates(u[LEFT], &mut self.coords[LEFT]);
-        if self.mirrored(u[LEFT], u[RIGHT]) {
-            let [l, r] = &mut self.coords;
-            r.clone_from(l);
-        } else {
-            self.folds[RIGHT].contact_coordinates(u[RIGHT], &mut self.coords[RIGHT]);
+        for side in [LEFT, RIGHT] {
+            let d = medial_of(&mut self.medial, &self.folds, self.shared, side, u[side]);
+            contact_of_medial(d, &mut self.coords[side]);
         }
         self.sum_coordinates();
     }
@@ -629,7 +676,9 @@ impl VocalFoldPair {
         let n = steps as usize;
         let dt = h / n as f64;
         let t_end = s.time + h;
-        let mut next = s.clone();
+        // The working copy reuses the vectors of the last call's (no allocation).
+        let mut next = std::mem::replace(&mut self.working, empty_state());
+        next.clone_from(s);
         for k in 0..n {
             self.step_or_split(&mut next, inputs, dt, 0)?;
             next.time = if k + 1 == n {
@@ -639,7 +688,8 @@ impl VocalFoldPair {
             };
             self.check_bounded(&next)?;
         }
-        *s = next;
+        std::mem::swap(s, &mut next);
+        self.working = next;
         Ok(())
     }
 
@@ -795,18 +845,10 @@ impl VocalFoldPair {
 
     /// Contact coordinates Δ of the predicted u_{n+1} of both folds, into `self.delta`.
     fn gaps_of_predicted(&mut self) {
-        let [(_, fl, cl), (_, fr, cr)] = self.systems();
-        let (ul, ur) = (self.folds[fl].predicted(cl), self.folds[fr].predicted(cr));
-        if self.mirrored(ul, ur) {
-            self.folds[LEFT].contact_coordinates(ul, &mut self.coords[LEFT]);
-            let [l, r] = &mut self.coords;
-            r.clone_from(l);
-            self.sum_coordinates();
-            return;
-        }
         for (side, fold, col) in self.systems() {
             let u = self.folds[fold].predicted(col);
-            self.folds[side].contact_coordinates(u, &mut self.coords[side]);
+            let d = medial_of(&mut self.medial, &self.folds, self.shared, side, u);
+            contact_of_medial(d, &mut self.coords[side]);
         }
         self.sum_coordinates();
     }
@@ -885,7 +927,7 @@ impl VocalFoldPair {
         Ok(())
     }
 
-    fn check_bounded(&self, s: &PairState) -> Result<(), ModelError> {
+    fn check_bounded(&mut self, s: &PairState) -> Result<(), ModelError> {
         // The right fold of a mirror-symmetric pair passes or fails with the left.
         let [l, r] = &s.folds;
         let twins = self.mirrored(&l.u, &r.u) && same_bits(&l.v, &r.v) && same_bits(&l.a, &r.a);
@@ -896,8 +938,9 @@ impl VocalFoldPair {
         };
         for &(side, name) in sides {
             let st = &s.folds[side];
-            let finite = st.u.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
-            let (umax, eq) = self.folds[side].max_displacement(&st.u);
+            let finite = all_finite(&st.u) && all_finite(&st.v) && all_finite(&st.a);
+            let medial = medial_of(&mut self.medial, &self.folds, self.shared, side, &st.u);
+            let (umax, eq) = self.folds[side].max_displacement(&st.u, medial);
             if !finite || umax > self.blowup_limit {
                 return Err(ModelError::Diverged(format!(
                     "the {name} fold blew up at t = {:.6} s: max |u| = {umax:.3e} m (limit {:.3e} m, half the fold depth) \
@@ -925,10 +968,8 @@ impl VocalFoldPair {
             a_min: sol.area,
             gap_min: sol.gap_min,
             x_sep: sol.x_sep,
-            probe: [
-                self.folds[LEFT].probe(&s.folds[LEFT].u),
-                self.folds[RIGHT].probe(&s.folds[RIGHT].u),
-            ],
+            // `flow` left the medial displacements of `s` in `self.medial`.
+            probe: [LEFT, RIGHT].map(|side| self.folds[side].probe(self.medial[side].last())),
             n_contact: 2 * n_contact as i32,
             closed: sol.closed,
             contact_force: self.contact.total_force(&self.delta),

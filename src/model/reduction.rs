@@ -31,6 +31,10 @@ pub struct ReducedBasis {
     pub lambda: Vec<f64>,
     /// Rows of Ψ at the medial (U, V) equations, node-major (2m × N).
     pub medial: DMatrix<f64>,
+    /// Its transpose Ψ_mᵀ (N × 2m), stored for the generalized load Ψ_mᵀ f_m: a
+    /// product by rows of a column-major matrix is a dot product per column,
+    /// slower at these sizes than the column sweep of `dense::mul`.
+    pub medial_t: DMatrix<f64>,
     /// Its V rows, where contact acts (m × N).
     pub contact: DMatrix<f64>,
     /// rᵢ: the largest medial displacement of basis vector i per unit
@@ -248,6 +252,7 @@ impl ReducedBasis {
         Self {
             psi,
             lambda,
+            medial_t: medial.transpose(),
             medial,
             contact,
             reach,

@@ -1,48 +1,175 @@
-//! Dense matrix–vector products on column-major slices through faer's matmul,
-//! which picks the machine's SIMD width at run time (the FMU is built for any
-//! x86-64, so compile-time `target-cpu` flags are not an option). The reduced
-//! fold's per-step work is these products.
+//! Dense matrix–vector products on column-major slices: the reduced fold's
+//! per-step work (its medial rows Ψ_m q, the load Ψ_mᵀ f from the stored transpose, the
+//! layers' fibre matrices).
+//!
+//! The matrices are small (34 × 74 and 222 × 74 at the default 2D fold), where a
+//! general matmul's set-up and its y load/store per column cost more than the
+//! arithmetic (faer's matvec took 0.6–0.8 µs for 2,500 multiply-adds). These
+//! kernels keep a block of 16 rows of y in registers across all columns. The FMU is
+//! built for any x86-64, so compile-time `target-cpu` flags are not an option: an
+//! AVX2 + FMA copy of each kernel is chosen at run time where the processor has
+//! them (as faer itself does), the portable one elsewhere. Each output's sum runs
+//! over the columns in the same order whatever the row count, so that the rows a
+//! product shares with another (the contact rows of the medial matrix) come out
+//! the same to the bit. Large matrices (the 3D fold's) go to faer.
 
 use faer::{Accum, MatMut, MatRef, Par};
 
+/// Rows of y kept in registers at once (two sets of sums, eight 256-bit registers).
+const BLOCK: usize = 16;
+
+/// Above this many rows the row blocks' walk across the columns (a page apart for
+/// the 3D fold's 1,000-row medial matrix) loses to faer's sweep down each column,
+/// which streams the matrix in order.
+const BLOCKED_ROWS: usize = 256;
+
 /// y ← A x for A (rows × x.len()) column-major.
 pub fn mul(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
-    let a = MatRef::from_column_major_slice(a, rows, x.len());
-    let x = MatRef::from_column_major_slice(x, x.len(), 1);
-    let y = MatMut::from_column_major_slice_mut(y, rows, 1);
-    faer::linalg::matmul::matmul(y, Accum::Replace, a, x, 1.0, Par::Seq);
+    assert!(a.len() == rows * x.len() && y.len() == rows, "shapes");
+    if rows > BLOCKED_ROWS {
+        let a = MatRef::from_column_major_slice(a, rows, x.len());
+        let x = MatRef::from_column_major_slice(x, x.len(), 1);
+        let y = MatMut::from_column_major_slice_mut(y, rows, 1);
+        faer::linalg::matmul::matmul(y, Accum::Replace, a, x, 1.0, Par::Seq);
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if fma_available() {
+        // SAFETY: the processor has AVX2 and FMA (checked at run time).
+        #[allow(unsafe_code)] // a call into a `target_feature` function
+        return unsafe { mul_fma(a, rows, x, y) };
+    }
+    mul_with(a, rows, x, y, |a, b, c| a * b + c);
 }
 
-/// y ← y + Aᵀ x for A (x.len() × y.len()) column-major.
-pub fn mul_transpose_add(a: &[f64], x: &[f64], y: &mut [f64]) {
-    let (rows, cols) = (x.len(), y.len());
-    let a = MatRef::from_column_major_slice(a, rows, cols);
-    let x = MatRef::from_column_major_slice(x, rows, 1);
-    let y = MatMut::from_column_major_slice_mut(y, cols, 1);
-    faer::linalg::matmul::matmul(y, Accum::Add, a.transpose(), x, 1.0, Par::Seq);
+#[cfg(target_arch = "x86_64")]
+fn fma_available() -> bool {
+    // The macro caches its answer: an atomic load after the first call.
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn mul_fma(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
+    mul_with(a, rows, x, y, f64::mul_add);
+}
+
+/// y ← A x with `fma(a, b, c)` = a b + c (fused or not): blocks of 16 rows, then
+/// of 8, 4 and single rows for the rest, each block's sums in registers.
+#[inline(always)]
+fn mul_with(
+    a: &[f64],
+    rows: usize,
+    x: &[f64],
+    y: &mut [f64],
+    fma: impl Fn(f64, f64, f64) -> f64 + Copy,
+) {
+    let mut r = 0;
+    while r + BLOCK <= rows {
+        rows_block::<BLOCK>(a, rows, r, x, y, fma);
+        r += BLOCK;
+    }
+    if r + 8 <= rows {
+        rows_block::<8>(a, rows, r, x, y, fma);
+        r += 8;
+    }
+    if r + 4 <= rows {
+        rows_block::<4>(a, rows, r, x, y, fma);
+        r += 4;
+    }
+    while r < rows {
+        rows_block::<1>(a, rows, r, x, y, fma);
+        r += 1;
+    }
+}
+
+/// y[r..r + B] ← A[r..r + B, :] x, the even and the odd columns summed apart
+/// (two chains of multiply-adds, so that each waits half as long for the last),
+/// then added.
+#[inline(always)]
+fn rows_block<const B: usize>(
+    a: &[f64],
+    rows: usize,
+    r: usize,
+    x: &[f64],
+    y: &mut [f64],
+    fma: impl Fn(f64, f64, f64) -> f64,
+) {
+    let (mut even, mut odd) = ([0.0f64; B], [0.0f64; B]);
+    let block = |j: usize| -> &[f64; B] {
+        a[j * rows + r..j * rows + r + B]
+            .try_into()
+            .expect("a block")
+    };
+    let pairs = x.len() / 2;
+    for p in 0..pairs {
+        let (c0, c1) = (block(2 * p), block(2 * p + 1));
+        let (x0, x1) = (x[2 * p], x[2 * p + 1]);
+        for k in 0..B {
+            even[k] = fma(c0[k], x0, even[k]);
+            odd[k] = fma(c1[k], x1, odd[k]);
+        }
+    }
+    if x.len() % 2 == 1 {
+        let j = x.len() - 1;
+        let c = block(j);
+        for k in 0..B {
+            even[k] = fma(c[k], x[j], even[k]);
+        }
+    }
+    for k in 0..B {
+        y[r + k] = even[k] + odd[k];
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn reference(a: &[f64], rows: usize, x: &[f64]) -> Vec<f64> {
+        (0..rows)
+            .map(|i| (0..x.len()).map(|j| a[j * rows + i] * x[j]).sum())
+            .collect()
+    }
+
     #[test]
-    fn products_match_the_loops() {
-        let (r, c) = (7, 5);
-        let a: Vec<f64> = (0..r * c).map(|k| (k as f64 * 0.37).sin()).collect();
-        let x: Vec<f64> = (0..c).map(|k| k as f64 - 2.0).collect();
-        let mut y = vec![0.0; r];
-        mul(&a, r, &x, &mut y);
-        for i in 0..r {
-            let e: f64 = (0..c).map(|j| a[j * r + i] * x[j]).sum();
-            assert!((y[i] - e).abs() < 1e-14);
+    fn products_match_the_loops_at_sizes_around_the_block() {
+        // Row counts below, at and past whole blocks, as the folds' matrices have
+        // (34 medial rows, 17 contact rows, 222 stacked layer rows).
+        for (r, c) in [
+            (1, 1),
+            (7, 5),
+            (16, 3),
+            (17, 74),
+            (34, 74),
+            (222, 74),
+            (40, 33),
+        ] {
+            let a: Vec<f64> = (0..r * c).map(|k| (k as f64 * 0.37).sin()).collect();
+            let x: Vec<f64> = (0..c).map(|k| k as f64 - 2.0).collect();
+            let mut y = vec![f64::NAN; r];
+            mul(&a, r, &x, &mut y);
+            let scale: f64 = x.iter().map(|v| v.abs()).sum();
+            for (got, want) in y.iter().zip(reference(&a, r, &x)) {
+                assert!(
+                    (got - want).abs() <= 1e-14 * scale,
+                    "{r}×{c}: {got} vs {want}"
+                );
+            }
         }
-        let z: Vec<f64> = (0..r).map(|k| 0.5 * k as f64).collect();
-        let mut w = vec![1.0; c];
-        mul_transpose_add(&a, &z, &mut w);
-        for j in 0..c {
-            let e: f64 = 1.0 + (0..r).map(|i| a[j * r + i] * z[i]).sum::<f64>();
-            assert!((w[j] - e).abs() < 1e-13);
+    }
+
+    #[test]
+    fn the_portable_and_the_fused_kernels_agree_to_round_off() {
+        let (r, c) = (34, 74);
+        let a: Vec<f64> = (0..r * c).map(|k| (k as f64 * 0.11).cos()).collect();
+        let x: Vec<f64> = (0..c).map(|k| (k as f64 * 0.7).sin()).collect();
+        let mut plain = vec![0.0; r];
+        mul_with(&a, r, &x, &mut plain, |a, b, c| a * b + c);
+        let mut fused = vec![0.0; r];
+        mul(&a, r, &x, &mut fused);
+        for (p, f) in plain.iter().zip(&fused) {
+            assert!((p - f).abs() <= 1e-13, "{p} vs {f}");
         }
     }
 }

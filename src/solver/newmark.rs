@@ -43,11 +43,29 @@ impl Rayleigh {
 
 /// Displacement, velocity and acceleration of the free DOFs: the whole
 /// integrator history (Newmark is a one-step method).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NewmarkState {
     pub u: Vec<f64>,
     pub v: Vec<f64>,
     pub a: Vec<f64>,
+}
+
+/// By hand, so that `clone_from` copies into the vectors it has (the derived one
+/// allocates anew: a working copy of the state is made at every `advance`).
+impl Clone for NewmarkState {
+    fn clone(&self) -> Self {
+        Self {
+            u: self.u.clone(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, other: &Self) {
+        self.u.clone_from(&other.u);
+        self.v.clone_from(&other.v);
+        self.a.clone_from(&other.a);
+    }
 }
 
 /// Two states equal bit for bit (`same_bits` of u, v and a).

@@ -2,6 +2,7 @@
 through FMPy with CVODE and with forward Euler, against the reduced fold in
 Co-Simulation (the same basis; Newmark at 44.1 kHz with the loads of the predicted
 geometry, converged in dt to < 0.2 %, README). Tolerances: issue 9's F0 1 %, mean flow 2 %."""
+import concurrent.futures as cf
 import ctypes
 
 import fmpy
@@ -42,20 +43,23 @@ def test_both_interfaces_are_declared_and_the_states_counted(fmu_path):
 PERTURBATIONS = [0, 1, 2, 3]
 
 
+def one_cvode_run(fmu_path, k, extra):
+    """Relative ME − CS error of F0 and mean flow on the limit cycle at
+    p_sub × (1 + k·1e-9), against the Co-Simulation run at that p_sub."""
+    start = dict(extra or {}, p_sub=800.0 * (1 + k * 1e-9))
+    cs = fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
+                           start_values=dict(start, reduction=1))
+    me = fmpy.simulate_fmu(fmu_path, fmi_type='ModelExchange', solver='CVode', relative_tolerance=1e-4,
+                           stop_time=0.3, output_interval=1e-4, start_values=start)
+    a, b = source_metrics(cs, 0.15), source_metrics(me, 0.15)
+    assert a['cycles'] >= 20 and b['cycles'] >= 20, 'both should phonate'
+    return {key: b[key] / a[key] - 1 for key in ('F0_Hz', 'mean_flow_cm3_s')}
+
+
 def cvode_against_co_simulation(fmu_path, ks, extra=None):
-    """Relative ME − CS error of F0 and mean flow on the limit cycle, one run per k
-    (p_sub × (1 + k·1e-9)), each against the Co-Simulation run at its own p_sub."""
-    out = []
-    for k in ks:
-        start = dict(extra or {}, p_sub=800.0 * (1 + k * 1e-9))
-        cs = fmpy.simulate_fmu(fmu_path, stop_time=0.3, output_interval=1e-4,
-                               start_values=dict(start, reduction=1))
-        me = fmpy.simulate_fmu(fmu_path, fmi_type='ModelExchange', solver='CVode', relative_tolerance=1e-4,
-                               stop_time=0.3, output_interval=1e-4, start_values=start)
-        a, b = source_metrics(cs, 0.15), source_metrics(me, 0.15)
-        assert a['cycles'] >= 20 and b['cycles'] >= 20, 'both should phonate'
-        out.append({key: b[key] / a[key] - 1 for key in ('F0_Hz', 'mean_flow_cm3_s')})
-    return out
+    """`one_cvode_run` for every k, two at a time (one process a core)."""
+    with cf.ProcessPoolExecutor(2) as ex:
+        return list(ex.map(one_cvode_run, [fmu_path] * len(ks), ks, [extra] * len(ks)))
 
 
 @pytest.fixture(scope='module')
@@ -165,10 +169,16 @@ def test_the_declared_states_are_the_generator_s():
 # the right-hand side jumps only where a slice closes, and at rtol 1e-4 the typical
 # run is closer to the Co-Simulation (mean flow within ±0.5 % instead of +1.4 to
 # +1.7 %); single runs can still land on another limit cycle (README, Model
-# Exchange), so the comparison is again the median's.
+# Exchange), so the comparison is again the median's. Seven runs: of fifteen
+# surveyed over two builds, four landed on another cycle, and which ones moves with
+# round-off (three of the first three in one build, none of the next four), so a
+# median of three would pass or fail by the build's luck about one time in five.
+SMOOTH_PERTURBATIONS = [0, 1, 2, 3, 4, 5, 6]
+
+
 @pytest.fixture(scope='module')
 def smooth_cvode_errors(fmu_path):
-    return cvode_against_co_simulation(fmu_path, PERTURBATIONS[:3], {'smooth_separation': True})
+    return cvode_against_co_simulation(fmu_path, SMOOTH_PERTURBATIONS, {'smooth_separation': True})
 
 
 @pytest.mark.parametrize('key,tol', TOLERANCES)
