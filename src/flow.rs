@@ -59,7 +59,8 @@ pub struct FlowSolution {
     /// Stations in the streamwise coordinate s = dir·x, ascending, and their gaps.
     s: Vec<f64>,
     h: Vec<f64>,
-    /// ∫ 12 μ /(l_g h³) ds from s₀ to each station [Pa·s/m³].
+    /// ∫ 12 μ /(l_g h³) ds from s₀ to each station [Pa·s/m³], up to the far end
+    /// of the segment where the flow separates (0 past it: never read).
     resistance: Vec<f64>,
     s_sep: f64,
     p_up: f64,
@@ -253,11 +254,15 @@ pub fn solve_flow(
     // Separation: where the interpolated gap first reaches γ_S h_min past the minimum.
     let h_target = params.gamma_sep * sol.h_min;
     let (mut s_sep, mut h_sep) = (s[n - 1], hs[n - 1]);
+    // Stations past the separation segment's far end are never read for a
+    // resistance (their pressure is P_down): `wetted` is how many are.
+    let mut wetted = n;
     for j in i_min..n - 1 {
         if hs[j + 1] >= h_target {
             let t = ((h_target - hs[j]) / (hs[j + 1] - hs[j])).clamp(0.0, 1.0);
             s_sep = s[j] + t * (s[j + 1] - s[j]);
             h_sep = h_target;
+            wetted = j + 2;
             break;
         }
     }
@@ -265,10 +270,10 @@ pub fn solve_flow(
     sol.x_sep = dir * s_sep;
 
     let visc = 12.0 * params.mu / l;
-    // The resistance along the channel, where the Poiseuille loss is on (only
-    // `pressure_near` with `viscous` reads it).
+    // The resistance along the wetted channel, where the Poiseuille loss is on
+    // (only `pressure_near` with `viscous` reads it, upstream of separation).
     if params.viscous {
-        for i in 1..n {
+        for i in 1..wetted {
             sol.resistance[i] =
                 sol.resistance[i - 1] + visc * inv_cube_integral(s[i] - s[i - 1], hs[i - 1], hs[i]);
         }

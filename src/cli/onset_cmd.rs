@@ -3,6 +3,8 @@
 //! onset pressure where the first one crosses into growth.
 
 use super::CliResult;
+use crate::model::onset::StabilityBasis;
+use crate::model::reduction::BasisKind;
 use crate::model::{Inputs, Simulation, VocalFoldPair};
 
 #[derive(clap::Args)]
@@ -13,6 +15,11 @@ pub struct OnsetArgs {
     /// Structural modes kept in the projection.
     #[arg(long, default_value_t = 40)]
     pub modes: usize,
+    /// The projection basis: `modes` (the lowest structural modes), or a reduced
+    /// fold's, `augmented` or `craig-bampton` (those modes plus the medial static
+    /// responses, in which the contact's stiffness is exact; README, Reduced folds).
+    #[arg(long, default_value = "modes", value_parser = ["modes", "augmented", "craig-bampton"])]
+    pub basis: String,
     /// Eigenvalues printed.
     #[arg(long, default_value_t = 6)]
     pub show: usize,
@@ -32,8 +39,13 @@ pub fn onset(a: &OnsetArgs) -> CliResult {
     let mut sim = Simulation::new(None);
     super::apply_settings(&mut sim, &a.set)?;
     let mut pair = VocalFoldPair::new(&sim.params, None)?;
+    let basis = match a.basis.as_str() {
+        "augmented" => StabilityBasis::Reduced(a.modes, BasisKind::Augmented),
+        "craig-bampton" => StabilityBasis::Reduced(a.modes, BasisKind::CraigBampton),
+        _ => StabilityBasis::Modes(a.modes),
+    };
     let at = |pair: &mut VocalFoldPair, p: f64| {
-        pair.stability(&Inputs::pressures(p, 0.0), a.modes, None)
+        pair.stability_in(&Inputs::pressures(p, 0.0), basis, None)
     };
     if let Some(p_max) = a.find_onset {
         // March up in pressure (each static state from the last), then bisect.
@@ -43,7 +55,7 @@ pub fn onset(a: &OnsetArgs) -> CliResult {
         let mut reason = format!("no onset up to {p_max} Pa");
         while p <= p_max {
             let guess = prev.as_ref().map(|(_, s)| s);
-            match pair.stability(&Inputs::pressures(p, 0.0), a.modes, guess) {
+            match pair.stability_in(&Inputs::pressures(p, 0.0), basis, guess) {
                 Ok(s) if s.leading().growth > 0.0 => {
                     found = Some((prev.as_ref().map_or(0.0, |x| x.0), p, s.leading()));
                     break;
@@ -62,7 +74,7 @@ pub fn onset(a: &OnsetArgs) -> CliResult {
                 while hi - lo > 2.0 {
                     let mid = 0.5 * (lo + hi);
                     let guess = prev.as_ref().map(|(_, s)| s);
-                    match pair.stability(&Inputs::pressures(mid, 0.0), a.modes, guess) {
+                    match pair.stability_in(&Inputs::pressures(mid, 0.0), basis, guess) {
                         Ok(s) if s.leading().growth > 0.0 => {
                             hi = mid;
                             m = s.leading();

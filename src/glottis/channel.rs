@@ -143,53 +143,39 @@ fn add_surface_y(
     }
 }
 
+/// x-range of a surface's nodes.
+fn x_range(s: &[[f64; 2]]) -> (f64, f64) {
+    s.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p[0]), hi.max(p[0]))
+        })
+}
+
+/// Whether x never decreases along the surface.
+fn ascending(s: &[[f64; 2]]) -> bool {
+    s.windows(2).all(|w| w[0][0] <= w[1][0])
+}
+
+/// Points closer in x than this are one station.
+fn station_tolerance(x0: f64, x1: f64) -> f64 {
+    1e-12 * (x1 - x0).abs().max(1e-12)
+}
+
 /// Stations (the nodes' x of both folds within their common x-range, sorted)
 /// and the gap between the folds at each, into `ch.xs`, `ch.hs`; `left`, `right`
 /// give y as distance from the midline.
 pub fn glottal_gap(left: &[[f64; 2]], right: &[[f64; 2]], ch: &mut ChannelBuffers) {
-    let range = |s: &[[f64; 2]]| {
-        s.iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-                (lo.min(p[0]), hi.max(p[0]))
-            })
-    };
-    let (l0, l1) = range(left);
-    let (r0, r1) = range(right);
+    // Mirror-symmetric folds: both node lists are one.
+    if crate::solver::same_bits(left.as_flattened(), right.as_flattened()) {
+        return mirrored_gap(left, ch);
+    }
+    let (l0, l1) = x_range(left);
+    let (r0, r1) = x_range(right);
     let (x0, x1) = (l0.max(r0), l1.min(r1));
     let inside = |x: &f64| *x >= x0 && *x <= x1;
-    let ascending = |s: &[[f64; 2]]| s.windows(2).all(|w| w[0][0] <= w[1][0]);
     let xs = &mut ch.xs;
     xs.clear();
-    // Mirror-symmetric folds: both node lists are one, so one list's stations (the
-    // merge of two equal lists, deduplicated below, gives the same).
-    let twins = crate::solver::same_bits(left.as_flattened(), right.as_flattened());
-    let tolerance = 1e-12 * (x1 - x0).abs().max(1e-12);
-    let n = left.len();
-    if twins && n >= 2 && left.windows(2).all(|w| w[1][0] - w[0][0] > tolerance) {
-        // The usual case, a medial surface whose x rises node by node: the stations
-        // are its nodes, and the only segments over node i are the two that meet
-        // there. The walk below gives, twice, y_0 at the first node (segment 0 at its
-        // own first node), min(segment i−1 at x_i, y_i) inside, and segment n−2 at
-        // the last node (no segment starts there): the same values, bit for bit,
-        // without the runs and the searches.
-        ch.hs.clear();
-        for (i, p) in left.iter().enumerate() {
-            xs.push(p[0]);
-            let best = match i {
-                0 => p[1],
-                _ if i == n - 1 => segment_y(left[i - 1], *p, p[0]),
-                _ => segment_y(left[i - 1], *p, p[0]).min(p[1]),
-            };
-            ch.hs.push((0.0 + best) + best);
-        }
-        return;
-    }
-    if twins {
-        xs.extend(left.iter().map(|p| p[0]).filter(inside));
-        if !ascending(left) {
-            xs.sort_by(f64::total_cmp);
-        }
-    } else if ascending(left) && ascending(right) {
+    if ascending(left) && ascending(right) {
         // Both node lists are sorted already: merge them (what the sort would give).
         let (mut a, mut b) = (
             left.iter().map(|p| p[0]).filter(inside).peekable(),
@@ -208,19 +194,59 @@ pub fn glottal_gap(left: &[[f64; 2]], right: &[[f64; 2]], ch: &mut ChannelBuffer
         xs.extend(left.iter().chain(right).map(|p| p[0]).filter(inside));
         xs.sort_by(f64::total_cmp);
     }
-    xs.dedup_by(|a, b| (*a - *b).abs() <= tolerance);
+    xs.dedup_by(|a, b| (*a - *b).abs() <= station_tolerance(x0, x1));
     ch.hs.clear();
     ch.hs.resize(xs.len(), 0.0);
-    if twins {
-        // Mirror-symmetric folds: one surface's y, added twice (the sums of two walks).
-        add_surface_y(left, &ch.xs, &mut ch.hs, &mut ch.best, &mut ch.runs);
-        for (h, y) in ch.hs.iter_mut().zip(&ch.best) {
-            *h += y;
+    for surface in [left, right] {
+        add_surface_y(surface, &ch.xs, &mut ch.hs, &mut ch.best, &mut ch.runs);
+    }
+}
+
+/// `glottal_gap(surface, surface, ch)`: the channel between two mirror-symmetric
+/// folds, whose one node list gives the stations (the merge of two equal lists,
+/// deduplicated, gives the same) and whose one surface's y, added twice, the gaps.
+/// A caller that knows the folds are mirrored calls it directly.
+pub fn mirrored_gap(surface: &[[f64; 2]], ch: &mut ChannelBuffers) {
+    let (x0, x1) = x_range(surface);
+    let tolerance = station_tolerance(x0, x1);
+    let xs = &mut ch.xs;
+    xs.clear();
+    let n = surface.len();
+    if n >= 2 && surface.windows(2).all(|w| w[1][0] - w[0][0] > tolerance) {
+        // The usual case, a medial surface whose x rises node by node: the stations
+        // are its nodes, and the only segments over node i are the two that meet
+        // there. The walk below gives, twice, y_0 at the first node (segment 0 at its
+        // own first node), min(segment i−1 at x_i, y_i) inside, and segment n−2 at
+        // the last node (no segment starts there): the same values, bit for bit,
+        // without the runs and the searches.
+        ch.hs.clear();
+        for (i, p) in surface.iter().enumerate() {
+            xs.push(p[0]);
+            let best = match i {
+                0 => p[1],
+                _ if i == n - 1 => segment_y(surface[i - 1], *p, p[0]),
+                _ => segment_y(surface[i - 1], *p, p[0]).min(p[1]),
+            };
+            ch.hs.push((0.0 + best) + best);
         }
         return;
     }
-    for surface in [left, right] {
-        add_surface_y(surface, &ch.xs, &mut ch.hs, &mut ch.best, &mut ch.runs);
+    xs.extend(
+        surface
+            .iter()
+            .map(|p| p[0])
+            .filter(|x| *x >= x0 && *x <= x1),
+    );
+    if !ascending(surface) {
+        xs.sort_by(f64::total_cmp);
+    }
+    xs.dedup_by(|a, b| (*a - *b).abs() <= tolerance);
+    ch.hs.clear();
+    ch.hs.resize(xs.len(), 0.0);
+    // One surface's y, added twice (the sums of two walks).
+    add_surface_y(surface, &ch.xs, &mut ch.hs, &mut ch.best, &mut ch.runs);
+    for (h, y) in ch.hs.iter_mut().zip(&ch.best) {
+        *h += y;
     }
 }
 

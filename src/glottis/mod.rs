@@ -5,7 +5,7 @@
 mod channel;
 mod slices;
 
-pub use channel::glottal_gap;
+pub use channel::{glottal_gap, mirrored_gap};
 pub use slices::Slices;
 
 use crate::flow::{solve_flow, FlowParams, FlowSolution};

@@ -4,16 +4,27 @@
 //! The quasi-steady flow makes the nodal forces a function F(u) of the
 //! geometry alone. About the static equilibrium K u₀ = F(u₀) (+ contact), small
 //! motions obey M ü + C u̇ + (K − J) u = 0 with J = ∂F/∂u, the aerodynamic
-//! stiffness. Projected on the lowest N structural modes (Φᵀ M Φ = I,
-//! Φᵀ K Φ = Ω²) this is η̈ + (aI + bΩ²) η̇ + (Ω² − ΦᵀJΦ) η = 0, whose 2N
+//! stiffness (flow, fibre-stress growth and the contact of the adducted folds).
+//! Projected on the lowest N structural modes, or on a reduced fold's basis
+//! (Φᵀ M Φ = I, Φᵀ K Φ = Ω² either way) this is η̈ + (aI + bΩ²) η̇ + (Ω² − ΦᵀJΦ) η = 0, whose 2N
 //! eigenvalues λ say which motion grows (Re λ > 0) and at what frequency
 //! (Im λ / 2π). The analysis is for a symmetric pair moving symmetrically
 //! (u_R = u_L), the motion that the symmetric time-domain model follows.
 
 use super::pair::{Inputs, ModelError, PairState, VocalFoldPair};
 use super::params::LEFT;
-use crate::solver::{lowest_modes, Newmark, NewmarkState};
+use super::reduction::{BasisKind, ReducedBasis};
+use crate::solver::{lowest_modes, Modes, Newmark, NewmarkState};
 use nalgebra::{DMatrix, DVector};
+
+/// The basis the aeroelastic system is projected on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StabilityBasis {
+    /// The lowest structural modes of K φ = ω² M φ.
+    Modes(usize),
+    /// A reduced fold's basis of this many modes of this kind (`ReducedBasis`).
+    Reduced(usize, BasisKind),
+}
 
 /// One eigenvalue of the linearized aeroelastic system.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -204,13 +215,44 @@ impl VocalFoldPair {
         n_modes: usize,
         guess: Option<&PairState>,
     ) -> Result<Stability, ModelError> {
+        self.stability_in(inputs, StabilityBasis::Modes(n_modes), guess)
+    }
+
+    /// `stability` projected on the basis `basis`: the lowest structural modes, or a
+    /// reduced fold's basis (modes and the medial static responses, in which the
+    /// penalty contact's stiffness is represented exactly; modes alone need
+    /// hundreds to converge with it).
+    pub fn stability_in(
+        &mut self,
+        inputs: &Inputs,
+        basis: StabilityBasis,
+        guess: Option<&PairState>,
+    ) -> Result<Stability, ModelError> {
         let s = self.static_equilibrium(inputs, guess)?;
+        let eqs = self.folds[LEFT].medial_equations();
         let nm = self.left_full_mut()?;
         let damping = nm.damping();
-        let modes = lowest_modes(nm.stiffness(), nm.mass(), n_modes).map_err(err)?;
+        let modes = match basis {
+            StabilityBasis::Modes(n_modes) => {
+                lowest_modes(nm.stiffness(), nm.mass(), n_modes).map_err(err)?
+            }
+            StabilityBasis::Reduced(n_modes, kind) => {
+                let b = ReducedBasis::build(nm, &eqs, n_modes, kind).map_err(err)?;
+                Modes {
+                    vectors: (0..b.size())
+                        .map(|j| b.psi.column(j).iter().copied().collect())
+                        .collect(),
+                    eigenvalues: b.lambda.clone(),
+                }
+            }
+        };
         let nm = modes.eigenvalues.len();
         let u0 = s.folds[LEFT].u.clone();
-        let f0 = self.symmetric_forces(&u0, inputs);
+        // The load's Jacobian includes the contact's: at the static state the
+        // adducted folds touch (the rest gap is negative), and without the penalty's
+        // stiffness the contacting medial nodes are free (a spurious flutter of the
+        // cover from 170 Pa at the default, where the folds in time rest to 700 Pa).
+        let f0 = self.symmetric_load(&u0, inputs);
         // J Φ by finite differences along each mode (forces depend on the medial nodes only).
         let h = 1e-7 * self.profile.thickness;
         let mut jphi = DMatrix::<f64>::zeros(nm, nm);
@@ -218,7 +260,7 @@ impl VocalFoldPair {
             let amp = phi_b.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let eps = h / amp;
             let up: Vec<f64> = u0.iter().zip(phi_b).map(|(u, p)| u + eps * p).collect();
-            let fp = self.symmetric_forces(&up, inputs);
+            let fp = self.symmetric_load(&up, inputs);
             for (a, phi_a) in modes.vectors.iter().enumerate() {
                 jphi[(a, b)] = phi_a
                     .iter()

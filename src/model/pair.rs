@@ -14,7 +14,7 @@ use crate::contact::ContactLaw;
 use crate::flow::FlowParams;
 use crate::geometry::LayerProfile;
 use crate::glottis::{
-    glottal_gap, resolve_port_pressures, solve_glottis, ChannelBuffers, GlottalFlow,
+    glottal_gap, mirrored_gap, resolve_port_pressures, solve_glottis, ChannelBuffers, GlottalFlow,
     PortImpedances, Slices,
 };
 use crate::input_file::resolve;
@@ -453,8 +453,11 @@ impl VocalFoldPair {
                 );
             }
             let ch = &mut self.channels[j];
-            let right = if mirrored { LEFT } else { RIGHT };
-            glottal_gap(&self.surfaces[LEFT][j], &self.surfaces[right][j], ch);
+            if mirrored {
+                mirrored_gap(&self.surfaces[LEFT][j], ch);
+            } else {
+                glottal_gap(&self.surfaces[LEFT][j], &self.surfaces[RIGHT][j], ch);
+            }
         }
         let (p_sub, p_supra) = match &self.ports {
             Some(ports) => resolve_port_pressures(
