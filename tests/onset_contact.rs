@@ -80,3 +80,68 @@ fn the_linear_onset_of_the_adducted_pair_lies_in_its_pressure_window() {
     assert!(growth(&mut pair, 700.0) < 0.0);
     assert!(growth(&mut pair, 1000.0) > 0.0);
 }
+
+#[test]
+fn from_a_slow_start_the_linear_mode_grows_at_its_predicted_rate_and_frequency() {
+    // A second method for the eigenvalue with the contact's stiffness: p_sub ramped
+    // from 0 to 800 Pa over 0.1 s keeps the full-order folds near their static state,
+    // and the motion that grows out of it is the leading linear mode (147.9 Hz,
+    // +3.4/s in this basis), until at about 0.1 mm the large cycle takes over (after
+    // 1.3 s: README, Hysteresis).
+    let p_sub = 800.0;
+    let mut pair = VocalFoldPair::new(&Parameters::default(), None).unwrap();
+    let lead = pair
+        .stability_in(&Inputs::pressures(p_sub, 0.0), BASIS, None)
+        .unwrap()
+        .leading();
+    assert!(
+        lead.growth > 1.0,
+        "the static state should be unstable: {lead:?}"
+    );
+    let mut sim = Simulation::new(None);
+    sim.set_real(vr::P_SUB, 0.0).unwrap();
+    sim.initialize().unwrap();
+    let h = 1.0 / 44100.0;
+    let n = (1.1 / h) as usize;
+    let mut y = Vec::with_capacity(n);
+    for k in 0..n {
+        let t = k as f64 * h;
+        sim.set_real(vr::P_SUB, p_sub * (t / 0.1).min(1.0)).unwrap();
+        sim.do_step(h).unwrap();
+        y.push(sim.get_real(vr::RIGHT_PROBE_UY).unwrap());
+    }
+    // Peak-to-peak over 0.1 s windows ending at 0.6 and 1.1 s: their ratio is e^{0.5 g}.
+    let w = (0.1 / h) as usize;
+    let swing = |end: usize| {
+        let s = &y[end - w..end];
+        s.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
+            - s.iter().fold(f64::INFINITY, |m, v| m.min(*v))
+    };
+    let (a1, a2) = (swing((0.6 / h) as usize), swing(n));
+    let growth = (a2 / a1).ln() / 0.5;
+    // The frequency from the upward crossings of the last window's mean.
+    let last = &y[n - w..];
+    let mean = last.iter().sum::<f64>() / w as f64;
+    let ups: Vec<usize> = (1..w)
+        .filter(|&k| last[k - 1] < mean && last[k] >= mean)
+        .collect();
+    let freq = (ups.len() - 1) as f64 / ((ups[ups.len() - 1] - ups[0]) as f64 * h);
+    eprintln!(
+        "linear {:.1} Hz, {:+.2}/s; time domain {freq:.1} Hz, {growth:+.2}/s (swing {a1:.2e} → {a2:.2e} m)",
+        lead.frequency, lead.growth
+    );
+    assert!(
+        a2 < 2e-4,
+        "the motion should still be small (linear): {a2} m"
+    );
+    assert!(
+        (freq / lead.frequency - 1.0).abs() < 0.01,
+        "{freq} vs {}",
+        lead.frequency
+    );
+    assert!(
+        (growth / lead.growth - 1.0).abs() < 0.25,
+        "{growth} vs {}",
+        lead.growth
+    );
+}
