@@ -871,7 +871,6 @@ pub fn interface_ties(xs: &[f64], kept: &[usize], plane: &[usize]) -> Vec<Tie> {
         .collect()
 }
 
-/// Row `i` of `a` times `x`.
 /// (index, value) of the largest |value|.
 fn largest(values: impl Iterator<Item = f64>) -> (usize, f64) {
     values.enumerate().fold(

@@ -426,6 +426,13 @@ impl VocalFoldPair {
 
     /// The flow for the geometry of `s` and the given inputs (channels of every slice).
     pub fn flow(&mut self, s: &PairState, inputs: &Inputs) -> &GlottalFlow {
+        let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
+        self.flow_of(s, inputs, mirrored)
+    }
+
+    /// `flow`, told whether the folds of `s` are mirrored (`mirrored`), which its
+    /// caller has found already.
+    fn flow_of(&mut self, s: &PairState, inputs: &Inputs, mirrored: bool) -> &GlottalFlow {
         // A mirrored right fold (u the left's to the bit) takes the left's.
         for side in [LEFT, RIGHT] {
             medial_of(
@@ -439,7 +446,6 @@ impl VocalFoldPair {
         // Mirror-symmetric folds (one fold's matrices and mesh, u equal to the bit)
         // have one surface: the right's is not made (`compute_forces` reads only
         // the left's then).
-        let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
         let sides: &[usize] = if mirrored { &[LEFT] } else { &[LEFT, RIGHT] };
         for j in 0..self.slices.len() {
             let sj = self.slices.shape[j];
@@ -489,7 +495,7 @@ impl VocalFoldPair {
         // A symmetric pair in mirror-symmetric motion: the right fold's load is the left's.
         let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
         // `flow` leaves the medial surfaces of `s` in `self.surfaces`.
-        self.flow(s, inputs);
+        self.flow_of(s, inputs, mirrored);
         let smooth = self.smooth_separation;
         for side in if mirrored {
             &[LEFT][..]

@@ -8,10 +8,8 @@
 //! kernels keep a block of 16 rows of y in registers across all columns. The FMU is
 //! built for any x86-64, so compile-time `target-cpu` flags are not an option: an
 //! AVX2 + FMA copy of each kernel is chosen at run time where the processor has
-//! them (as faer itself does), the portable one elsewhere. Each output's sum runs
-//! over the columns in the same order whatever the row count, so that the rows a
-//! product shares with another (the contact rows of the medial matrix) come out
-//! the same to the bit. Large matrices (the 3D fold's) go to faer.
+//! them (as faer itself does), the portable one elsewhere. Large matrices (the 3D
+//! fold's) go to faer.
 
 use faer::{Accum, MatMut, MatRef, Par};
 
@@ -144,6 +142,7 @@ mod tests {
             (34, 74),
             (222, 74),
             (40, 33),
+            (300, 20), // past BLOCKED_ROWS: faer's product
         ] {
             let a: Vec<f64> = (0..r * c).map(|k| (k as f64 * 0.37).sin()).collect();
             let x: Vec<f64> = (0..c).map(|k| k as f64 - 2.0).collect();
