@@ -4,11 +4,13 @@
 //!
 //! Contact acts on the medial nodes, one pair (left node k, right node k) at a
 //! time, normal to the midline (y). For node pair k the gap of slice j is
-//! g_k + s_j Δ_k, with g_k the rest gap, s_j the slice's shape value and
+//! g_k + e_jk + s_j Δ_k, with g_k the rest gap, e_jk ≥ 0 the slice's own addition
+//! to it (a 2D polyp that is lower away from its centre; zero without), s_j the
+//! slice's shape value and
 //! Δ_k = v_L,k + v_R,k the sum of the lateral generalized displacements. The
 //! generalized force pushing each fold laterally,
 //!
-//!   F_k(Δ_k) = k_c a_k Σ_j w_j s_j max(0, −(g_k + s_j Δ_k)),
+//!   F_k(Δ_k) = k_c a_k Σ_j w_j s_j max(0, −(g_k + e_jk + s_j Δ_k)),
 //!
 //! (a_k the node's tributary length in x, w_j the slice width) is convex and
 //! decreasing in Δ_k. Inside a step, Δ = Δ* + G F, where Δ* comes from the step
@@ -32,6 +34,9 @@ pub struct ContactLaw {
     /// Slice widths w_j [m] and shape values s_j [-].
     pub widths: Vec<f64>,
     pub shapes: Vec<f64>,
+    /// The rest gap each slice adds to g_k [m], e_jk at `j * n + k`; empty: none
+    /// (every slice sees g_k).
+    pub slice_gap: Vec<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -66,12 +71,21 @@ impl ContactLaw {
         self.rest_gap.len()
     }
 
+    /// The rest gap of node pair k in slice j (of `widths`), g_k + e_jk [m].
+    pub fn slice_rest_gap(&self, j: usize, k: usize) -> f64 {
+        if self.slice_gap.is_empty() {
+            self.rest_gap[k]
+        } else {
+            self.rest_gap[k] + self.slice_gap[j * self.n() + k]
+        }
+    }
+
     /// F_k(Δ) [N] and dF_k/dΔ [N/m] of node pair k.
     pub fn force(&self, k: usize, delta: f64) -> (f64, f64) {
-        let (g, a) = (self.rest_gap[k], self.tributary[k]);
+        let a = self.tributary[k];
         let (mut f, mut df) = (0.0, 0.0);
-        for (&w, &s) in self.widths.iter().zip(&self.shapes) {
-            let overlap = -(g + s * delta);
+        for (j, (&w, &s)) in self.widths.iter().zip(&self.shapes).enumerate() {
+            let overlap = -(self.slice_rest_gap(j, k) + s * delta);
             if overlap > 0.0 {
                 f += w * s * overlap;
                 df -= w * s * s;
@@ -85,8 +99,8 @@ impl ContactLaw {
     pub fn total_force(&self, delta: &[f64]) -> f64 {
         let mut total = 0.0;
         for (k, &d) in delta.iter().enumerate() {
-            for (w, s) in self.widths.iter().zip(&self.shapes) {
-                total += self.tributary[k] * w * (-(self.rest_gap[k] + s * d)).max(0.0);
+            for (j, (w, s)) in self.widths.iter().zip(&self.shapes).enumerate() {
+                total += self.tributary[k] * w * (-(self.slice_rest_gap(j, k) + s * d)).max(0.0);
             }
         }
         self.stiffness * total
@@ -183,6 +197,7 @@ mod tests {
             tributary: vec![1e-4; n],
             widths: vec![0.014],
             shapes: vec![1.0],
+            slice_gap: Vec::new(),
         }
     }
 
@@ -215,6 +230,30 @@ mod tests {
     }
 
     #[test]
+    fn a_slice_with_its_own_rest_gap_adds_only_its_own_overlap() {
+        // Two slices; slice 0 sees the node 30 µm further apart (a 2D polyp lower
+        // there): at Δ = −50 µm only slice 1 overlaps (by 40 µm), slice 0 by 10 µm.
+        let mut l = ContactLaw {
+            stiffness: 2e8,
+            rest_gap: vec![1e-5],
+            tributary: vec![3e-4],
+            widths: vec![0.004, 0.003],
+            shapes: vec![1.0, 1.0],
+            slice_gap: vec![3e-5, 0.0],
+        };
+        let (f, df) = l.force(0, -5e-5);
+        let expected = 2e8 * 3e-4 * (0.004 * 1e-5 + 0.003 * 4e-5);
+        assert!((f - expected).abs() < 1e-12 * expected);
+        assert!((df + 2e8 * 3e-4 * (0.004 + 0.003)).abs() < 1e-6);
+        assert!((l.total_force(&[-5e-5]) - expected).abs() < 1e-12 * expected);
+        // Lifted past the overlap: that slice carries nothing.
+        l.slice_gap[0] = 5e-5;
+        let (f, _) = l.force(0, -5e-5);
+        assert!((f - 2e8 * 3e-4 * 0.003 * 4e-5).abs() < 1e-12 * f);
+        assert_eq!(l.slice_rest_gap(1, 0), 1e-5);
+    }
+
+    #[test]
     fn the_force_over_slices_is_the_integral_of_the_overlap() {
         // A sine-shaped overlap: slices at the quarter points with s = 0.5, 1.
         let l = ContactLaw {
@@ -223,6 +262,7 @@ mod tests {
             tributary: vec![3e-4],
             widths: vec![0.004, 0.003],
             shapes: vec![0.5, 1.0],
+            slice_gap: Vec::new(),
         };
         let delta = -5e-5; // overlaps 1.5e-5 at s = 0.5, 4e-5 at s = 1
         let (f, df) = l.force(0, delta);

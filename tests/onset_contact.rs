@@ -7,32 +7,19 @@
 //! time rest up to 700 Pa. In a basis that holds the medial static responses (a
 //! reduced fold's), the contact's stiffness is represented exactly.
 
+mod common;
+
 use vocalfold::model::onset::StabilityBasis;
 use vocalfold::model::reduction::BasisKind;
-use vocalfold::model::{Inputs, Parameters, Simulation, VocalFoldPair};
-use vocalfold::model_description::vr;
+use vocalfold::model::{Inputs, Parameters, VocalFoldPair};
 
 const BASIS: StabilityBasis = StabilityBasis::Reduced(160, BasisKind::CraigBampton);
 
 /// Peak-to-peak of the right probe's lateral displacement [m] over the last 50 ms
 /// of a full-order run of `stop` s from rest at `p_sub` (default parameters).
 fn late_swing(p_sub: f64, stop: f64) -> f64 {
-    let mut sim = Simulation::new(None);
-    sim.set_real(vr::P_SUB, p_sub).unwrap();
-    sim.initialize().unwrap();
-    let h = 1.0 / 44100.0;
-    let n = (stop / h) as usize;
-    let w = (0.05 / h) as usize;
-    let mut late = Vec::with_capacity(w);
-    for k in 0..n {
-        sim.do_step(h).unwrap();
-        if k >= n - w {
-            late.push(sim.get_real(vr::RIGHT_PROBE_UY).unwrap());
-        }
-    }
-    let hi = late.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v));
-    let lo = late.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-    hi - lo
+    let u = common::right_probe_trace(&[], |_| p_sub, stop);
+    common::peak_to_peak(&u[u.len() - (0.05 / common::PROBE_STEP) as usize..])
 }
 
 #[test]
@@ -98,34 +85,16 @@ fn from_a_slow_start_the_linear_mode_grows_at_its_predicted_rate_and_frequency()
         lead.growth > 1.0,
         "the static state should be unstable: {lead:?}"
     );
-    let mut sim = Simulation::new(None);
-    sim.set_real(vr::P_SUB, 0.0).unwrap();
-    sim.initialize().unwrap();
-    let h = 1.0 / 44100.0;
-    let n = (1.1 / h) as usize;
-    let mut y = Vec::with_capacity(n);
-    for k in 0..n {
-        let t = k as f64 * h;
-        sim.set_real(vr::P_SUB, p_sub * (t / 0.1).min(1.0)).unwrap();
-        sim.do_step(h).unwrap();
-        y.push(sim.get_real(vr::RIGHT_PROBE_UY).unwrap());
-    }
+    let h = common::PROBE_STEP;
+    let y = common::right_probe_trace(&[], |t| p_sub * (t / 0.1).min(1.0), 1.1);
+    let n = y.len();
     // Peak-to-peak over 0.1 s windows ending at 0.6 and 1.1 s: their ratio is e^{0.5 g}.
     let w = (0.1 / h) as usize;
-    let swing = |end: usize| {
-        let s = &y[end - w..end];
-        s.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
-            - s.iter().fold(f64::INFINITY, |m, v| m.min(*v))
-    };
+    let swing = |end: usize| common::peak_to_peak(&y[end - w..end]);
     let (a1, a2) = (swing((0.6 / h) as usize), swing(n));
     let growth = (a2 / a1).ln() / 0.5;
     // The frequency from the upward crossings of the last window's mean.
-    let last = &y[n - w..];
-    let mean = last.iter().sum::<f64>() / w as f64;
-    let ups: Vec<usize> = (1..w)
-        .filter(|&k| last[k - 1] < mean && last[k] >= mean)
-        .collect();
-    let freq = (ups.len() - 1) as f64 / ((ups[ups.len() - 1] - ups[0]) as f64 * h);
+    let freq = common::crossing_frequency(&y[n - w..], h);
     eprintln!(
         "linear {:.1} Hz, {:+.2}/s; time domain {freq:.1} Hz, {growth:+.2}/s (swing {a1:.2e} → {a2:.2e} m)",
         lead.frequency, lead.growth

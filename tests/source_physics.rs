@@ -11,6 +11,8 @@
 //! * onset: the linear-stability onset pressure separates decaying from growing
 //!   motion in the time domain (a second method for the same threshold).
 
+mod common;
+
 use nalgebra::SMatrix;
 use std::sync::Arc;
 use vocalfold::assembly::{tet_matrices, tri_section_matrices, DofMap, SparsePattern};
@@ -208,29 +210,15 @@ const OPEN_REST_GAP: f64 = 1e-4;
 /// 50 ms windows of a `stop` s run from rest, and the frequency of the last 0.1 s
 /// from its upward mean crossings.
 fn probe_swing(p_sub: f64, stop: f64) -> (f64, f64, f64) {
-    let mut sim = Simulation::new(None);
-    sim.set_real(vr::REST_GAP, OPEN_REST_GAP).unwrap();
-    sim.set_real(vr::P_SUB, p_sub).unwrap();
-    sim.initialize().unwrap();
-    let h = 1.0 / 44100.0;
-    let n = (stop / h) as usize;
-    let mut u = Vec::with_capacity(n);
-    for _ in 0..n {
-        sim.do_step(h).unwrap();
-        u.push(sim.get_real(vr::RIGHT_PROBE_UY).unwrap());
-    }
-    let w = (0.05 / h) as usize;
-    let swing = |s: &[f64]| {
-        s.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
-            - s.iter().fold(f64::INFINITY, |m, v| m.min(*v))
-    };
-    let last = &u[n - 2 * w..];
-    let mean = last.iter().sum::<f64>() / last.len() as f64;
-    let ups: Vec<usize> = (1..last.len())
-        .filter(|&k| last[k - 1] < mean && last[k] >= mean)
-        .collect();
-    let freq = (ups.len() - 1) as f64 / ((ups[ups.len() - 1] - ups[0]) as f64 * h);
-    (swing(&u[n - 2 * w..n - w]), swing(&u[n - w..]), freq)
+    let h = common::PROBE_STEP;
+    let u = common::right_probe_trace(&[(vr::REST_GAP, OPEN_REST_GAP)], |_| p_sub, stop);
+    let (n, w) = (u.len(), (0.05 / h) as usize);
+    let freq = common::crossing_frequency(&u[n - 2 * w..], h);
+    (
+        common::peak_to_peak(&u[n - 2 * w..n - w]),
+        common::peak_to_peak(&u[n - w..]),
+        freq,
+    )
 }
 
 #[test]

@@ -19,6 +19,11 @@ pub struct SimulateArgs {
     /// Subglottal pressure [Pa].
     #[arg(long, default_value_t = 800.0, allow_negative_numbers = true)]
     pub p_sub: f64,
+    /// A slow start instead of a step [s]: p_sub rises linearly from 0 to `--p-sub`
+    /// over this time (set at the start of each communication step, as a master's
+    /// input) and is held after it.
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub p_sub_ramp: Option<f64>,
     /// Any variable as NAME=VALUE (e.g. rayleigh_beta=2e-4, cover.E_p=1500); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -92,8 +97,18 @@ pub fn apply_settings(sim: &mut Simulation, settings: &[String]) -> Result<(), S
 
 pub fn simulate(a: &SimulateArgs) -> CliResult {
     check_times(a.stop_time, a.step)?;
+    if let Some(ramp) = a.p_sub_ramp {
+        if !(ramp.is_finite() && ramp > 0.0) {
+            return Err(format!("--p-sub-ramp {ramp}: it must be a finite time > 0 s").into());
+        }
+    }
+    // p_sub [Pa] at time t [s]: the step, or the slow start.
+    let p_sub_at = |t: f64| match a.p_sub_ramp {
+        Some(ramp) => a.p_sub * (t / ramp).clamp(0.0, 1.0),
+        None => a.p_sub,
+    };
     let mut sim = Simulation::new(None);
-    sim.set_real(crate::model_description::vr::P_SUB, a.p_sub)?;
+    sim.set_real(crate::model_description::vr::P_SUB, p_sub_at(0.0))?;
     apply_settings(&mut sim, &a.set)?;
     sim.initialize()?;
     if !a.quiet {
@@ -142,6 +157,9 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
         // The same communication points an FMI master computes: t0 + k·h.
         let t = t0 + k as f64 * a.step;
         let h = (t0 + (k + 1) as f64 * a.step).min(a.stop_time) - t;
+        if a.p_sub_ramp.is_some() {
+            sim.set_real(crate::model_description::vr::P_SUB, p_sub_at(t))?;
+        }
         sim.do_step(h)?;
         row(&mut sim, &mut csv)?;
         bar.inc(1);

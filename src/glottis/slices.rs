@@ -42,6 +42,26 @@ impl Slices {
         }
     }
 
+    /// `n` (even) equal slices over the whole length, each its own (no symmetric
+    /// pairs merged): for a section whose slices are not mirror images about
+    /// mid-length (a 2D polyp off the middle, whose height differs at z and
+    /// L − z). The same Σ w s² = L/2 and the same middle z as `sine`.
+    pub fn sine_each(length: f64, n: usize) -> Self {
+        assert!(
+            n >= 2 && n.is_multiple_of(2),
+            "n_slices must be even and ≥ 2"
+        );
+        let dz = length / n as f64;
+        let z: Vec<f64> = (0..n).map(|j| (j as f64 + 0.5) * dz).collect();
+        Self {
+            shape: z.iter().map(|&z| (PI * z / length).sin()).collect(),
+            width: vec![dz; n],
+            middle: n / 2 - 1,
+            z,
+            length,
+        }
+    }
+
     /// The node planes of a 3D fold: one slice at each level `zs` [m] (the
     /// interior levels, ascending), of its tributary width (half the distance
     /// to each neighbour; the fixed end planes at 0 and `length` bound the
@@ -102,6 +122,32 @@ mod tests {
             let f: f64 = s.width.iter().zip(&s.shape).map(|(w, f)| w * f).sum();
             let exact = 2.0 * 0.014 / PI;
             assert!((f - exact).abs() < 0.5 / (n * n) as f64 * exact, "n = {n}");
+        }
+    }
+
+    #[test]
+    fn unmerged_slices_weigh_the_sine_as_the_merged_ones() {
+        for n in [2, 4, 16, 64] {
+            let (a, b) = (Slices::sine(0.014, n), Slices::sine_each(0.014, n));
+            assert_eq!(b.len(), 2 * a.len());
+            assert_eq!(b.z[b.middle()], a.z[a.middle()]);
+            for k in [0, 1, 2] {
+                let moment = |s: &Slices| -> f64 {
+                    s.width
+                        .iter()
+                        .zip(&s.shape)
+                        .map(|(w, f)| w * f.powi(k))
+                        .sum()
+                };
+                assert!(
+                    (moment(&a) - moment(&b)).abs() < 1e-16,
+                    "n = {n}, ∫ sin^{k}"
+                );
+            }
+            // Slice j and n − 1 − j are mirror images.
+            for j in 0..n {
+                assert!((b.z[j] + b.z[n - 1 - j] - 0.014).abs() < 1e-15);
+            }
         }
     }
 

@@ -21,7 +21,7 @@ use crate::assembly::{
     RegionMaterials,
 };
 use crate::element::tri3::ZModes;
-use crate::geometry::{LayerProfile, Polyp};
+use crate::geometry::{LayerProfile, PlacedPolyp, Polyp};
 use crate::glottis::Slices;
 use crate::material::FibreStress;
 use crate::mesh::{
@@ -148,6 +148,10 @@ pub struct Fold {
     levels: Vec<f64>,
     /// Fold length L [m].
     length: f64,
+    /// The polyp a 2D section is cut through (at its centre), whose height the
+    /// slices away from the centre see lower (`polyp_lift`); None in 3D (the mesh
+    /// is the polyp) and without one.
+    section_polyp: Option<PlacedPolyp>,
     /// (U, V) equations of the medial nodes.
     medial_eqs: Vec<[usize; 2]>,
     /// V equations of the medial nodes: where contact acts.
@@ -431,8 +435,41 @@ impl Fold {
             stride,
             levels,
             length: l,
+            section_polyp: polyp
+                .as_ref()
+                .filter(|pm| pm.attach && spec.dim == Dim::Two)
+                .map(|pm| pm.placed),
             basis_note,
         })
+    }
+
+    /// Whether the fold is a 2D section through a polyp.
+    pub fn has_section_polyp(&self) -> bool {
+        self.section_polyp.is_some()
+    }
+
+    /// How much further from the midline each medial point lies in each slice of
+    /// `slices` than in the section [m], per slice and point. The section is cut
+    /// through the polyp's centre z₀ and carries its height there, h(x, z₀); the
+    /// slice at z_j has the polyp's own height h(x, z_j) ≤ h(x, z₀), so its point
+    /// sits h(x, z₀) − h(x, z_j) further out (zero off the polyp, and everywhere
+    /// past |z_j − z₀| ≥ A). Without it, a 2D polyp is a ridge along the whole fold
+    /// that the other fold cannot take up. Empty without a polyp in the section.
+    pub fn polyp_lift(&self, slices: &Slices) -> Vec<Vec<f64>> {
+        let Some(polyp) = &self.section_polyp else {
+            return Vec::new();
+        };
+        let points = &self.medial_ref[self.slice_points(0)];
+        slices
+            .z
+            .iter()
+            .map(|&z| {
+                points
+                    .iter()
+                    .map(|p| polyp.section_height(p[0]) - polyp.height(p[0], z))
+                    .collect()
+            })
+            .collect()
     }
 
     /// What the basis cache did when this fold was built (None without one).

@@ -173,6 +173,9 @@ pub struct VocalFoldPair {
     blowup_limit: f64,
     /// Deformed medial surface of each fold in each slice (filled by `flow`).
     surfaces: [Vec<Vec<[f64; 2]>>; 2],
+    /// Each fold's lateral lift of its medial points in each slice [m]: a 2D
+    /// polyp's height falling off along z (`Fold::polyp_lift`); empty without.
+    lift: [Vec<Vec<f64>>; 2],
     channels: Vec<ChannelBuffers>,
     /// The flow of the last geometry `flow` solved (its buffers reused).
     glottal: GlottalFlow,
@@ -184,9 +187,9 @@ pub struct VocalFoldPair {
     forces: [Vec<f64>; 2],
     /// Contact coordinates of each fold and their sum Δ = v_L + v_R.
     coords: [Vec<f64>; 2],
-    /// The contact pairs of the mid-length slice and its shape value (what
-    /// `n_contact` counts).
-    mid_contact: (std::ops::Range<usize>, f64),
+    /// The contact pairs of the mid-length slice, its shape value and its index
+    /// among the contact law's slices (what `n_contact` counts).
+    mid_contact: (std::ops::Range<usize>, f64, usize),
     delta: Vec<f64>,
     /// (G_L + G_R) for the Δt it was summed for (the responses are cached per Δt).
     summed_flexibility: Option<(f64, DMatrix<f64>)>,
@@ -332,8 +335,15 @@ impl VocalFoldPair {
             .fold(f64::INFINITY, f64::min);
         let y_shift = 0.5 * (p.rest_gap - min_gap);
         let n = rest.len();
-        let slices = folds[LEFT].slices(p.n_slices as usize);
+        // A section through a polyp off mid-length differs at z and L − z: its
+        // slices are not merged in mirror pairs.
+        let slices = if folds.iter().any(|f| f.has_section_polyp()) {
+            Slices::sine_each(length, p.n_slices as usize)
+        } else {
+            folds[LEFT].slices(p.n_slices as usize)
+        };
         let n_slices = slices.len();
+        let lift = [0, 1].map(|i| folds[i].polyp_lift(&slices));
         // A section's slices all see the same points, scaled by their shape
         // values (the law sums over the slices); a 3D plane's points are its own,
         // each standing for its plane's width and moving with shape 1.
@@ -362,16 +372,36 @@ impl VocalFoldPair {
                 tributary[k] = 0.5 * (lo + hi) * width;
             }
         }
+        // The gap each slice adds to the section's: both folds' lifts.
+        let slice_gap = if lift.iter().all(|l| l.is_empty()) {
+            Vec::new()
+        } else {
+            (0..n_slices)
+                .flat_map(|j| {
+                    let lift = &lift;
+                    (0..n).map(move |k| {
+                        lift.iter()
+                            .map(|l| l.get(j).map_or(0.0, |row| row[k]))
+                            .sum::<f64>()
+                    })
+                })
+                .collect()
+        };
         let contact = ContactLaw {
             stiffness: p.contact_stiffness,
             rest_gap: pair_gap.iter().map(|g| g + 2.0 * y_shift).collect(),
             tributary,
             widths,
             shapes,
+            slice_gap,
         };
         let forces = [0, 1].map(|i| vec![0.0; folds[i].n_coordinates()]);
         let mid = slices.middle();
-        let mid_contact = (folds[LEFT].slice_points(mid), slices.shape[mid]);
+        let mid_contact = (
+            folds[LEFT].slice_points(mid),
+            slices.shape[mid],
+            if planes { 0 } else { mid },
+        );
         Ok(Self {
             flow: FlowParams {
                 rho: p.rho_air,
@@ -393,6 +423,7 @@ impl VocalFoldPair {
             slices,
             folds,
             surfaces: [0, 1].map(|_| vec![Vec::new(); n_slices]),
+            lift,
             medial: Default::default(),
             medial_forces: [vec![0.0; 2 * n], vec![0.0; 2 * n]],
             forces,
@@ -457,6 +488,11 @@ impl VocalFoldPair {
                     self.y_shift,
                     &mut self.surfaces[side][j],
                 );
+                if let Some(lift) = self.lift[side].get(j) {
+                    for (point, l) in self.surfaces[side][j].iter_mut().zip(lift) {
+                        point[1] += l;
+                    }
+                }
             }
             let ch = &mut self.channels[j];
             if mirrored {
@@ -968,9 +1004,9 @@ impl VocalFoldPair {
         self.flow(s, inputs);
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
         let sol = &self.glottal;
-        let (mid_pairs, mid) = self.mid_contact.clone();
+        let (mid_pairs, mid, j) = self.mid_contact.clone();
         let n_contact = mid_pairs
-            .filter(|&k| self.contact.rest_gap[k] + mid * self.delta[k] < 0.0)
+            .filter(|&k| self.contact.slice_rest_gap(j, k) + mid * self.delta[k] < 0.0)
             .count();
         Outputs {
             q: sol.q,

@@ -84,3 +84,48 @@ pub fn record(sim: &mut Simulation, t: f64, h: f64) -> Vec<[f64; 4]> {
     }
     rows
 }
+
+/// The right probe's lateral displacement u_y [m] after each step of 1/44100 s of a
+/// full-order run of `stop` s from rest, with the parameters `settings` (value
+/// reference, value) and p_sub(t) [Pa] set at the start of each step (a master's
+/// input; tests/onset_contact.rs, tests/source_physics.rs).
+pub fn right_probe_trace(
+    settings: &[(u32, f64)],
+    p_sub: impl Fn(f64) -> f64,
+    stop: f64,
+) -> Vec<f64> {
+    let mut sim = Simulation::new(None);
+    for &(r, v) in settings {
+        sim.set_real(r, v).unwrap();
+    }
+    sim.set_real(vr::P_SUB, p_sub(0.0)).unwrap();
+    sim.initialize().unwrap();
+    let h = PROBE_STEP;
+    let n = (stop / h) as usize;
+    let mut u = Vec::with_capacity(n);
+    for k in 0..n {
+        sim.set_real(vr::P_SUB, p_sub(k as f64 * h)).unwrap();
+        sim.do_step(h).unwrap();
+        u.push(sim.get_real(vr::RIGHT_PROBE_UY).unwrap());
+    }
+    u
+}
+
+/// The step of `right_probe_trace` [s].
+pub const PROBE_STEP: f64 = 1.0 / 44100.0;
+
+/// Largest minus smallest value.
+pub fn peak_to_peak(s: &[f64]) -> f64 {
+    s.iter().fold(f64::NEG_INFINITY, |m, v| m.max(*v))
+        - s.iter().fold(f64::INFINITY, |m, v| m.min(*v))
+}
+
+/// The frequency [Hz] of a trace sampled every `h` s, from its upward crossings of
+/// its own mean (first to last crossing).
+pub fn crossing_frequency(s: &[f64], h: f64) -> f64 {
+    let mean = s.iter().sum::<f64>() / s.len() as f64;
+    let ups: Vec<usize> = (1..s.len())
+        .filter(|&k| s[k - 1] < mean && s[k] >= mean)
+        .collect();
+    (ups.len() - 1) as f64 / ((ups[ups.len() - 1] - ups[0]) as f64 * h)
+}

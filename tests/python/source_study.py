@@ -7,7 +7,8 @@ plots, summary JSON). Usage:
     python tests/python/source_study.py [all|sensitivity|posture|pressure|asymmetry|convergence|
                                          large-deformation|large-deformation-search|
                                          longitudinal-3d|fibre-modulus-3d|poisson|
-                                         large-deformation-posture|low-mode-damping]
+                                         large-deformation-posture|low-mode-damping|
+                                         contact-stiffness|slices]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -308,6 +309,21 @@ def low_mode_damping():
     return run_cases(cases, 'low_mode_damping')
 
 
+def contact_stiffness():
+    """The penalty's stiffness (default 1e8 Pa/m) over two decades at 800 Pa: F0 and the
+    flow hardly move; the closed quotient counts the slices in contact, so a softer penalty,
+    letting the folds overlap longer, raises it (README, Calibration); about 30 s."""
+    cases = [({'contact_stiffness': k}, {'contact_stiffness': k}, 800.0) for k in (1e7, 3e7, 1e8, 3e8, 1e9)]
+    return run_cases(cases, 'contact_stiffness')
+
+
+def slices():
+    """The glottis's coronal slices (`n_slices`, default 16) halved and doubled at 800 Pa:
+    is the flow and contact quadrature along the fold converged? About 20 s."""
+    cases = [({'n_slices': n}, {'n_slices': n}, 800.0) for n in (4, 8, 16, 32)]
+    return run_cases(cases, 'slices')
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
@@ -317,13 +333,15 @@ def main():
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,
              'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
              'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson,
-             'large-deformation-posture': large_deformation_posture, 'low-mode-damping': low_mode_damping}
+             'large-deformation-posture': large_deformation_posture, 'low-mode-damping': low_mode_damping,
+             'contact-stiffness': contact_stiffness, 'slices': slices}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
                if k not in ('report', 'large-deformation', 'large-deformation-search',
                             'longitudinal-3d', 'fibre-modulus-3d', 'poisson',
-                            'large-deformation-posture', 'low-mode-damping')}
+                            'large-deformation-posture', 'low-mode-damping', 'contact-stiffness',
+                            'slices')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()

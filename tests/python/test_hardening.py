@@ -180,6 +180,9 @@ def run_cli(cli_path, *args, tmp_path):
     (['--stop-time', '1e300'], 'rows, more than'),
     (['--stop-time', '-1'], '--stop-time -1'),
     (['--step', '1e-300'], 'below 1e-12 s'),
+    (['--p-sub-ramp', '0'], '--p-sub-ramp 0:'),
+    (['--p-sub-ramp', '-1'], '--p-sub-ramp -1:'),
+    (['--p-sub-ramp', 'nan'], '--p-sub-ramp NaN:'),
     (['--stop-time', '1e-3', '--set', 'viscous_loss=True'], 'is not a Boolean'),
     (['--stop-time', '1e-3', '--set', 'viscous_loss=maybe'], 'is not a Boolean'),
 ])

@@ -24,14 +24,15 @@ TARGETS = {
     'pulses_per_cycle': (1.0, 1.0),
     'probe_p2p_mm': (0.3, 1.5),
 }
-WHY = ('README, Calibration: in the linear small-strain section the static divergence of the soft '
-       'medial surface comes within 1.5-2x of the flutter onset for every material set scanned, so the '
-       'folds that open at 800 Pa are too stiff for 100-150 Hz and stay open on average (no full closure)')
+WHY = ('README, Calibration and Onset analysis: the material sets whose linear onset lies in the male '
+       'range are soft, and at 800 Pa they blow up (linear section) or phonate on a cycle 20-40 % above '
+       'it (large strain); the default\'s own onset mode (149.5 Hz from 788 Pa) is taken over at the first '
+       'collision by a 216 Hz cycle that stays open on average (no full closure)')
 KNOWN_MISSES = {
-    'F0_Hz': 'F0 214 Hz at the calibrated default; ' + WHY,
-    'ac_flow_cm3_s': 'AC flow 812 cm3/s; ' + WHY,
+    'F0_Hz': 'F0 216 Hz at the calibrated default; ' + WHY,
+    'ac_flow_cm3_s': 'AC flow 772 cm3/s; ' + WHY,
     'closed_quotient': 'the glottis never closes along its whole length; ' + WHY,
-    'mfdr_L_s2': 'MFDR 1,140 L/s2 with the large AC flow; ' + WHY,
+    'mfdr_L_s2': 'MFDR 1,170 L/s2 with the large AC flow; ' + WHY,
 }
 
 

@@ -1,0 +1,27 @@
+"""`vocalfold onset --find-onset --check-modes N` repeats the march in a larger basis and
+says whether the onset has converged in it: a truncated basis can have a spurious root
+(README, Onset analysis)."""
+import json
+import subprocess
+
+
+def onset(cli_path, *args):
+    r = subprocess.run([cli_path, 'onset', '--json', *args], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def test_the_check_flags_the_80_mode_basis_spurious_root_of_the_default(cli_path):
+    # The adducted default: 80 Craig-Bampton modes give a high-frequency root far below
+    # the converged onset (788 Pa, 149.5 Hz at 160, 200 and 320 modes).
+    out = onset(cli_path, '--find-onset', '1000', '--modes', '80', '--check-modes', '160')
+    assert out['agree'] is False, out
+    assert out['frequency_hz'] > 500 and out['onset_pressure_pa'] < 500, out
+    assert abs(out['check']['frequency_hz'] - 149.5) < 1.5 and abs(out['check']['onset_pressure_pa'] - 788) < 10
+
+
+def test_the_check_agrees_where_the_basis_has_converged(cli_path):
+    # Open folds (no contact at the static state): 80 and 160 modes give one onset.
+    out = onset(cli_path, '--find-onset', '600', '--modes', '80', '--check-modes', '160', '--set', 'rest_gap=1e-4')
+    assert out['agree'] is True, out
+    assert abs(out['onset_pressure_pa'] - out['check']['onset_pressure_pa']) <= 0.05 * out['check']['onset_pressure_pa']
