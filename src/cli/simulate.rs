@@ -30,9 +30,35 @@ pub struct SimulateArgs {
     /// Output CSV.
     #[arg(long, default_value = "results/simulate.csv")]
     pub out: PathBuf,
+    /// Also write each coronal slice's smallest gap and flow at every output time to
+    /// this CSV (long format: time [s], slice, z [m], width [m], h_min [m], q [m³/s],
+    /// closed): where along the fold the glottis closes.
+    #[arg(long, value_name = "CSV")]
+    pub slices_out: Option<PathBuf>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// A CSV writer, its folder made first.
+fn create_csv(path: &std::path::Path) -> std::io::Result<std::io::BufWriter<std::fs::File>> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    Ok(std::io::BufWriter::new(std::fs::File::create(path)?))
+}
+
+/// One output time's rows of `--slices-out`.
+fn slice_rows(sim: &mut Simulation, csv: &mut dyn Write) -> CliResult {
+    let t = sim.time();
+    for (j, s) in sim.slice_flows()?.iter().enumerate() {
+        writeln!(
+            csv,
+            "{t:.17e},{j},{:.17e},{:.17e},{:.17e},{:.17e},{}",
+            s.z, s.width, s.h_min, s.q, s.closed as i32
+        )?;
+    }
+    Ok(())
 }
 
 /// A Boolean as FMI writes it: `true`/`false` (or `1`/`0`); anything else is refused.
@@ -120,10 +146,15 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect();
-    if let Some(dir) = a.out.parent() {
-        std::fs::create_dir_all(dir)?;
-    }
-    let mut csv = std::io::BufWriter::new(std::fs::File::create(&a.out)?);
+    let mut csv = create_csv(&a.out)?;
+    let mut slices_csv = match &a.slices_out {
+        Some(path) => {
+            let mut f = create_csv(path)?;
+            writeln!(f, "time,slice,z,width,h_min,q,closed")?;
+            Some(f)
+        }
+        None => None,
+    };
     write!(csv, "time")?;
     for v in &outputs {
         write!(csv, ",{}", v.name)?;
@@ -152,6 +183,9 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
         Ok(())
     };
     row(&mut sim, &mut csv)?;
+    if let Some(f) = &mut slices_csv {
+        slice_rows(&mut sim, f)?;
+    }
     let t0 = sim.time();
     for k in 0..n {
         // The same communication points an FMI master computes: t0 + k·h.
@@ -162,10 +196,16 @@ pub fn simulate(a: &SimulateArgs) -> CliResult {
         }
         sim.do_step(h)?;
         row(&mut sim, &mut csv)?;
+        if let Some(f) = &mut slices_csv {
+            slice_rows(&mut sim, f)?;
+        }
         bar.inc(1);
     }
     bar.finish_and_clear();
     csv.flush()?;
+    if let Some(f) = &mut slices_csv {
+        f.flush()?;
+    }
     if !a.quiet {
         println!(
             "{} DOFs, wrote {}",

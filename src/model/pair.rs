@@ -55,6 +55,24 @@ impl Inputs {
     }
 }
 
+/// One coronal slice's flow (`VocalFoldPair::slice_flows`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SliceFlow {
+    /// z of the slice's centre [m]; a mirror-symmetric section's slice stands for
+    /// z and L − z (the lower one given) and has both widths.
+    pub z: f64,
+    /// The z-width the slice stands for [m]. A 2D section's widths sum to the
+    /// fold length; a 3D fold's slices are its interior node planes, each
+    /// reaching half-way to its neighbours (the fixed end planes have none).
+    pub width: f64,
+    /// Its smallest gap between the folds [m] (negative: they overlap).
+    pub h_min: f64,
+    /// Its volume flow [m³/s]; the slices' sum is the output Q.
+    pub q: f64,
+    /// Closed (the gap reaches zero somewhere along the channel; no flow).
+    pub closed: bool,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
     /// Flow rate [m³/s].
@@ -453,6 +471,25 @@ impl VocalFoldPair {
     /// The contact law of the medial node pairs.
     pub fn contact_law(&self) -> &ContactLaw {
         &self.contact
+    }
+
+    /// Each coronal slice's flow for the geometry of `s` and the given inputs:
+    /// where it is, its smallest gap and its flow (`SliceFlow`; a diagnostic of
+    /// where the glottis closes along the fold).
+    pub fn slice_flows(&mut self, s: &PairState, inputs: &Inputs) -> Vec<SliceFlow> {
+        let (z, width) = (self.slices.z.clone(), self.slices.width.clone());
+        self.flow(s, inputs)
+            .slices
+            .iter()
+            .zip(z.iter().zip(&width))
+            .map(|(sol, (&z, &width))| SliceFlow {
+                z,
+                width,
+                h_min: sol.h_min,
+                q: sol.q,
+                closed: sol.closed,
+            })
+            .collect()
     }
 
     /// The flow for the geometry of `s` and the given inputs (channels of every slice).

@@ -4,7 +4,7 @@
 //! construction.
 
 use super::basis_cache::CacheNote;
-use super::pair::{Inputs, ModelError, Outputs, PairState, VocalFoldPair};
+use super::pair::{Inputs, ModelError, Outputs, PairState, SliceFlow, VocalFoldPair};
 use super::params::{ParamError, Parameters, LEFT, RIGHT};
 use crate::model_description::{find, vr, VarType};
 use std::path::PathBuf;
@@ -170,6 +170,14 @@ impl Simulation {
         run.pair.advance(&mut run.state, &inputs, h)?;
         run.outputs = run.pair.outputs(&run.state, &inputs);
         Ok(())
+    }
+
+    /// Each coronal slice's flow at the current state and inputs (a diagnostic;
+    /// the outputs are unchanged by it).
+    pub fn slice_flows(&mut self) -> Result<Vec<SliceFlow>, ModelError> {
+        let inputs = self.inputs;
+        let run = self.build()?;
+        Ok(run.pair.slice_flows(&run.state, &inputs))
     }
 
     pub fn outputs(&mut self) -> Result<Outputs, ModelError> {

@@ -14,7 +14,7 @@ the low linear mode saturate on its own cycle, or is it captured by another? And
 same sets at 800 Pa from rest with the large-strain law (`large_deformation`, b = 0),
 which holds the soft inferior medial surface where the linear section blows up.
 
-    python tests/python/onset_scan.py [--count 100] [--seed 11] [--p-max 1200] [--sweep SET ...]
+    python tests/python/onset_scan.py [--count 100] [--seed 11] [--p-max 1200] [--sweep SET ...] [--posture SET ...]
 
 About an hour on two cores for 100 sets (resumable: finished sets are read back from
 results/source/onset_scan.csv). Writes results/source/onset_scan.csv, onset_scan_time.csv,
@@ -104,7 +104,8 @@ def onset(case):
 def in_time(case):
     """A full-order run (from rest or slowly started) measured over its last WINDOW."""
     i, settings, p, start, law = case
-    path = os.path.join(OUT, 'runs', f'onset_scan_{i}_{start}_{p:.0f}_{law}.csv')
+    tag = f'_e{settings["elongation"]}' if 'elongation' in settings else ''
+    path = os.path.join(OUT, 'runs', f'onset_scan_{i}_{start}_{p:.0f}_{law}{tag}.csv')
     os.makedirs(os.path.dirname(path), exist_ok=True)
     args = [EXE, 'simulate', '--quiet', '--stop-time', str(STOP), '--p-sub', str(p), '--out', path]
     if start == 'ramp':
@@ -112,7 +113,7 @@ def in_time(case):
     if law == 'large-strain':
         args += ['--set', 'large_deformation=true']
     r = subprocess.run(args + settings_args(settings), capture_output=True, text=True)
-    row = dict(set=i, start=start, p_sub=round(p, 1), law=law)
+    row = dict(set=i, start=start, p_sub=round(p, 1), law=law, elongation=settings.get('elongation'))
     if r.returncode != 0:
         return dict(row, error=r.stderr.strip().splitlines()[-1][:120] if r.stderr else 'failed')
     d = np.genfromtxt(path, delimiter=',', names=True, deletechars='')
@@ -222,6 +223,37 @@ def sweep(sets, chosen):
     run_in_time(cases, rows, 'onset_scan_sweep.csv')
 
 
+POSTURES = [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]  # elongation: Titze & Story 2002's range (README, Calibration)
+
+
+def posture(sets, chosen, p_sub):
+    """F0 and the flow against the elongation at `p_sub` from rest for chosen sets, with the
+    large-strain law (issue 6's posture control: F0 should span 90–200 Hz): does the set's
+    cycle follow the tension the way the string model says? Writes
+    results/source/onset_scan_posture.csv (resumable) and onset_scan_posture.png."""
+    rows = read('onset_scan_posture.csv')
+    have = {(int(t['set']), float(t['elongation']), float(t['p_sub'])) for t in rows}
+    cases = [(i, dict(sets[i], elongation=e), float(p_sub), 'rest', 'large-strain')
+             for i in chosen for e in POSTURES if (i, e, float(p_sub)) not in have]
+    run_in_time(cases, rows, 'onset_scan_posture.csv')
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for i in chosen:
+        pts = sorted((float(t['elongation']), float(t['F0_Hz'])) for t in rows
+                     if int(t['set']) == i and float(t['p_sub']) == float(p_sub)
+                     and t.get('F0_Hz') not in (None, '') and float(t['ac_flow_cm3_s']) > 5)
+        if pts:
+            ax.plot(*zip(*pts), 'o-', label=f'set {i}, {p_sub:.0f} Pa, large strain')
+    ax.axhspan(90, 200, color='g', alpha=0.1, label='issue 6: F0 to span 90-200 Hz')
+    ax.set_xlabel('elongation [1]')
+    ax.set_ylabel('F0 [Hz] (phonating runs: AC > 5 cm³/s)')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, 'onset_scan_posture.png'), dpi=120)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--count', type=int, default=100)
@@ -230,12 +262,18 @@ def main():
     ap.add_argument('--sweep', type=int, nargs='+', metavar='SET',
                     help='instead: these sets from rest over SWEEP_PRESSURES, linear and large strain '
                          '(results/source/onset_scan_sweep.csv)')
+    ap.add_argument('--posture', type=int, nargs='+', metavar='SET',
+                    help='instead: these sets at --posture-p-sub over POSTURES (elongation), large strain '
+                         '(results/source/onset_scan_posture.csv)')
+    ap.add_argument('--posture-p-sub', type=float, default=800.0)
     a = ap.parse_args()
     os.makedirs(OUT, exist_ok=True)
     rng = random.Random(a.seed)
     sets = [draw(rng) for _ in range(a.count)]
     if a.sweep:
         return sweep(sets, a.sweep)
+    if a.posture:
+        return posture(sets, a.posture, a.posture_p_sub)
     # Resumable: a set's row is kept once it has its 240-mode check; every row is
     # written back after each set, so an interrupted scan loses only the sets running.
     by_set = {int(r['set']): r for r in read('onset_scan.csv')}

@@ -8,7 +8,7 @@ plots, summary JSON). Usage:
                                          large-deformation|large-deformation-search|
                                          longitudinal-3d|fibre-modulus-3d|poisson|
                                          large-deformation-posture|low-mode-damping|
-                                         contact-stiffness|slices]
+                                         contact-stiffness|slices|slice-closure]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -324,6 +324,80 @@ def slices():
     return run_cases(cases, 'slices')
 
 
+def slice_closure():
+    """Where along the fold the glottis closes (`vocalfold simulate --slices-out`): each
+    coronal slice's closed fraction over the last part of a run at 800 Pa, the 2D default
+    (0.5 s, last 0.3 s), the same with a polyp on the left fold, and the 3D default (0.25 s,
+    last 0.15 s), against the `closed`
+    output (every slice closed at once) and the flow's open quotient (Q above 5 % of its
+    peak). Writes results/source/slice_closure.csv and .png; about 2.5 minutes."""
+    polyp = {'left.polyp': 'true', 'left.polyp.B': 1e-3, 'left.polyp.C': 1e-3}  # the one that phonates (Polyp)
+    cases = [('2D', {}, 0.5, 0.3), ('2D, left polyp B = C = 1 mm', polyp, 0.5, 0.3),
+             ('3D', {'model_dim': 3}, 0.25, 0.15)]
+
+    def run(case):
+        name, settings, stop, window = case
+        tag = name.split(',')[0] + ('_polyp' if 'polyp' in name else '')
+        out = os.path.join(OUT, 'runs', f'slice_closure_{tag}.csv')
+        sl = os.path.join(OUT, 'runs', f'slice_closure_{tag}_slices.csv')
+        os.makedirs(os.path.dirname(out), exist_ok=True)
+        args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--out', out, '--slices-out', sl]
+        for k, v in settings.items():
+            args += ['--set', f'{k}={v}']
+        subprocess.run(args, check=True)
+        d = np.genfromtxt(out, delimiter=',', names=True, deletechars='')
+        e = np.genfromtxt(sl, delimiter=',', names=True, deletechars='')
+        os.remove(out)
+        os.remove(sl)
+        late = d['time'] >= stop - window
+        n = int(e['slice'].max()) + 1
+        closed = e['closed'].reshape(-1, n)[late]
+        z, width = e['z'][:n], e['width'][:n]
+        q = d['Q'][late]
+        # The fold length: a 2D section's slice widths sum to it; a 3D fold's interior
+        # planes reach half-way to their neighbours and to the fixed end planes at 0 and L.
+        length = float(width.sum()) if name.startswith('2D') else float(2 * width.sum() - z[-1] + z[0])
+        return name, dict(z=z, width=width, fraction=closed.mean(axis=0), length=length,
+                          all_closed=float(np.all(closed == 1, axis=1).mean()),
+                          closed_output=float(d['closed'][late].mean()),
+                          open_quotient=float(np.mean(q > 0.05 * q.max())))
+
+    with cf.ThreadPoolExecutor(2) as ex:
+        res = dict(ex.map(run, cases))
+    rows = []
+    for name, r in res.items():
+        merged = r['z'].max() < 0.5 * r['length']  # a mirror-symmetric section: z and L − z are one slice
+        for j, (z, w, f) in enumerate(zip(r['z'], r['width'], r['fraction'])):
+            rows.append({'model': name, 'slice': j, 'z_m': z, 'width_m': w, 'mirrored': int(merged),
+                         'closed_fraction': f, 'all_slices_closed': r['all_closed'],
+                         'closed_output': r['closed_output'], 'open_quotient': r['open_quotient']})
+        print(f'  {name}: closed fraction per slice '
+              + ' '.join(f'{f:.2f}' for f in r['fraction'])
+              + f"; all at once {r['all_closed']:.3f} (`closed` {r['closed_output']:.3f}); "
+              f"open quotient (Q > 5 % of peak) {r['open_quotient']:.2f}", flush=True)
+    with open(os.path.join(OUT, 'slice_closure.csv'), 'w', newline='') as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for name, r in res.items():
+        zl = r['z'] / r['length']
+        fr = r['fraction']
+        if r['z'].max() < 0.5 * r['length']:
+            zl, fr = np.concatenate([zl, 1 - zl[::-1]]), np.concatenate([fr, fr[::-1]])
+        ax.plot(zl, fr, 'o-', label=f"{name} (all at once {r['all_closed']:.2f}, OQ {r['open_quotient']:.2f})")
+    ax.set_xlabel('z / L (fixed ends at 0 and 1)')
+    ax.set_ylabel('fraction of the time closed')
+    ax.set_title('Where the glottis closes, default at 800 Pa')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(OUT, 'slice_closure.png'), dpi=120)
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
@@ -334,14 +408,14 @@ def main():
              'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
              'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson,
              'large-deformation-posture': large_deformation_posture, 'low-mode-damping': low_mode_damping,
-             'contact-stiffness': contact_stiffness, 'slices': slices}
+             'contact-stiffness': contact_stiffness, 'slices': slices, 'slice-closure': slice_closure}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
                if k not in ('report', 'large-deformation', 'large-deformation-search',
                             'longitudinal-3d', 'fibre-modulus-3d', 'poisson',
                             'large-deformation-posture', 'low-mode-damping', 'contact-stiffness',
-                            'slices')}
+                            'slices', 'slice-closure')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()

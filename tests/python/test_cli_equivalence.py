@@ -33,3 +33,62 @@ def test_the_cli_slow_start_is_the_fmu_driven_by_a_ramped_input(cli_path, fmu_pa
     for name in ('Q', 'A_min', 'left.probe_uy', 'p_sub_glottis'):
         scale = np.max(np.abs(fmu[name]))
         np.testing.assert_allclose(cli[name], fmu[name], rtol=0, atol=1e-7 * scale, err_msg=name)
+
+
+def slice_run(cli_path, tmp_path, tag, settings=(), stop=0.03):
+    out, sl = tmp_path / f'{tag}.csv', tmp_path / f'{tag}_slices.csv'
+    args = [cli_path, 'simulate', '--stop-time', str(stop), '--out', str(out), '--quiet', '--slices-out', str(sl)]
+    for s in settings:
+        args += ['--set', s]
+    subprocess.run(args, check=True)
+    d = np.genfromtxt(out, delimiter=',', names=True, deletechars='')
+    e = np.genfromtxt(sl, delimiter=',', names=True, deletechars='')
+    n = int(e['slice'].max()) + 1
+    return d, e, n
+
+
+def test_the_slices_csv_adds_up_to_the_outputs(cli_path, tmp_path):
+    """`--slices-out`: at every output time the slices' flows sum to Q, their open gaps
+    weighted by width to A_min, their smallest gap is gap_min, `closed` is every slice
+    closed, a slice is closed exactly where its gap reaches zero, the widths span the fold
+    (L0 (1 + elongation); in 3D less the half spacings at the fixed end planes); and the outputs are the same to the bit as without it.
+    The 2D default (mirrored slices), a 2D polyp (unmerged slices) and a short 3D run."""
+    cases = [('default', ()), ('polyp', ('left.polyp=true', 'left.polyp.B=0.001', 'left.polyp.C=0.001')),
+             ('dim3', ('model_dim=3',))]
+    for tag, settings in cases:
+        stop = 0.002 if tag == 'dim3' else 0.03
+        d, e, n = slice_run(cli_path, tmp_path, tag, settings, stop)
+        assert len(e) == n * len(d), tag
+        np.testing.assert_array_equal(e['time'].reshape(-1, n)[:, 0], d['time'])
+        q, h = e['q'].reshape(-1, n), e['h_min'].reshape(-1, n)
+        w, closed = e['width'][:n], e['closed'].reshape(-1, n)
+        np.testing.assert_allclose(q.sum(axis=1), d['Q'], rtol=1e-12, atol=1e-18, err_msg=tag)
+        np.testing.assert_allclose((w * np.maximum(h, 0)).sum(axis=1), d['A_min'], rtol=1e-12, atol=1e-20,
+                                   err_msg=tag)
+        np.testing.assert_array_equal(h.min(axis=1), d['gap_min'], err_msg=tag)
+        np.testing.assert_array_equal(np.all(closed == 1, axis=1).astype(float), d['closed'], err_msg=tag)
+        np.testing.assert_array_equal(closed == 1, h <= 0, err_msg=tag)
+        assert np.all(q[closed == 1] == 0), tag
+        length = 0.016 * (1 - 0.04)
+        if tag == 'dim3':
+            # The node planes between the fixed end planes, each half-way to its neighbours.
+            dz = np.diff(e['z'][:n])
+            assert np.all(e['z'][:n] > 0) and np.all(e['z'][:n] < length) and np.all(dz > 0)
+            # Σ (z_{i+1} − z_{i−1})/2 with z_0 = 0 and z_{n+1} = L.
+            np.testing.assert_allclose(w.sum(), 0.5 * (length + e['z'][n - 1] - e['z'][0]), rtol=1e-12)
+        else:
+            assert abs(w.sum() - length) < 1e-12, (tag, w.sum())
+        if tag != 'dim3':
+            # The diagnostic does not perturb the run.
+            plain = tmp_path / f'{tag}_plain.csv'
+            args = [cli_path, 'simulate', '--stop-time', str(stop), '--out', str(plain), '--quiet']
+            for s in settings:
+                args += ['--set', s]
+            subprocess.run(args, check=True)
+            assert plain.read_bytes() == (tmp_path / f'{tag}.csv').read_bytes(), tag
+    # Mirrored slices stand for z and L − z (the lower z given); a 2D polyp's are each their own.
+    _, e, n = slice_run(cli_path, tmp_path, 'default', stop=1e-4)
+    assert n == 8 and e['z'][:n].max() < 0.5 * 0.01536
+    _, e, n = slice_run(cli_path, tmp_path, 'polyp', ('left.polyp=true', 'left.polyp.B=0.001',
+                                                       'left.polyp.C=0.001'), stop=1e-4)
+    assert n == 16 and e['z'][:n].max() > 0.5 * 0.01536
