@@ -89,6 +89,8 @@ pub struct Outputs {
     pub closed: bool,
     /// Total contact force [N].
     pub contact_force: f64,
+    /// Fraction of the glottis length closed: Σ w_j over the closed slices / Σ w_j [-].
+    pub closed_fraction: f64,
     /// Waves leaving the glottis toward the trachea and the tract [Pa].
     pub wave_sub_out: f64,
     pub wave_supra_out: f64,
@@ -1055,6 +1057,17 @@ impl VocalFoldPair {
             n_contact: 2 * n_contact as i32,
             closed: sol.closed,
             contact_force: self.contact.total_force(&self.delta),
+            closed_fraction: {
+                let widths = &self.slices.width;
+                let closed: f64 = sol
+                    .slices
+                    .iter()
+                    .zip(widths)
+                    .filter(|(s, _)| s.closed)
+                    // fold from +0 (an empty f64 sum is −0)
+                    .fold(0.0, |sum, (_, w)| sum + w);
+                closed / widths.iter().sum::<f64>()
+            },
             wave_sub_out: match &self.ports {
                 Some(z) => inputs.wave_sub_in - z.z_sub * sol.q,
                 None => inputs.wave_sub_in,

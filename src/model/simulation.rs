@@ -277,6 +277,7 @@ impl Simulation {
             vr::RIGHT_PROBE_UX => o.probe[RIGHT][0],
             vr::RIGHT_PROBE_UY => o.probe[RIGHT][1],
             vr::CONTACT_FORCE => o.contact_force,
+            vr::CLOSED_FRACTION => o.closed_fraction,
             vr::WAVE_SUB_OUT => o.wave_sub_out,
             vr::WAVE_SUPRA_OUT => o.wave_supra_out,
             vr::P_SUB_GLOTTIS => o.p_sub,

@@ -49,6 +49,10 @@ def source_metrics(result, t0, t1=None, probe='right.probe_uy'):
         'pulses_per_cycle': 0.0, 'jitter': 0.0, 'probe_p2p_mm': peak_to_peak(w[probe]) * 1e3,
         'peak_flow_cm3_s': float(np.max(q)), 'cycles': max(len(tc) - 1, 0),
     }
+    if 'closed_fraction' in w.dtype.names:
+        # The closed share of the glottis length: how far along the fold it closes.
+        out['closed_fraction_mean'] = float(np.mean(w['closed_fraction']))
+        out['closed_fraction_max'] = float(np.max(w['closed_fraction']))
     if len(tc) < 3:
         return out
     periods = np.diff(tc)

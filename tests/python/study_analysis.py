@@ -173,6 +173,8 @@ def pitch_intensity(rows, out):
             'not_phonating': {f"{r['p_sub']:.0f}": r.get('status') for r in sel if not phonates(r)},
             'F0_hz': {f"{r['p_sub']:.0f}": r['F0_Hz'] for r in ok},
             'ac_flow_cm3_s': {f"{r['p_sub']:.0f}": r['ac_flow_cm3_s'] for r in ok},
+            # How much of the glottis length closes (the mean of the `closed_fraction` output).
+            'closed_fraction_mean': {f"{r['p_sub']:.0f}": r.get('closed_fraction_mean') for r in ok},
             'slope_hz_per_cmh2o_200_1000pa': slope,
             'slope_within_anchor': None if slope is None else
             bool(SLOPE_ANCHOR[0] <= slope <= SLOPE_ANCHOR[1]),

@@ -50,8 +50,10 @@ def slice_run(cli_path, tmp_path, tag, settings=(), stop=0.03):
 def test_the_slices_csv_adds_up_to_the_outputs(cli_path, tmp_path):
     """`--slices-out`: at every output time the slices' flows sum to Q, their open gaps
     weighted by width to A_min, their smallest gap is gap_min, `closed` is every slice
-    closed, a slice is closed exactly where its gap reaches zero, the widths span the fold
-    (L0 (1 + elongation); in 3D less the half spacings at the fixed end planes); and the outputs are the same to the bit as without it.
+    closed, `closed_fraction` the closed slices' share of the width, a slice is closed
+    exactly where its gap reaches zero, the widths span the fold (L0 (1 + elongation); in
+    3D less the half spacings at the fixed end planes); and the outputs are the same to
+    the bit as without it.
     The 2D default (mirrored slices), a 2D polyp (unmerged slices) and a short 3D run."""
     cases = [('default', ()), ('polyp', ('left.polyp=true', 'left.polyp.B=0.001', 'left.polyp.C=0.001')),
              ('dim3', ('model_dim=3',))]
@@ -68,6 +70,14 @@ def test_the_slices_csv_adds_up_to_the_outputs(cli_path, tmp_path):
         np.testing.assert_array_equal(h.min(axis=1), d['gap_min'], err_msg=tag)
         np.testing.assert_array_equal(np.all(closed == 1, axis=1).astype(float), d['closed'], err_msg=tag)
         np.testing.assert_array_equal(closed == 1, h <= 0, err_msg=tag)
+        # The `closed_fraction` output: the closed slices' share of the width, 1 exactly when `closed`.
+        np.testing.assert_allclose(d['closed_fraction'], (w * (closed == 1)).sum(axis=1) / w.sum(), rtol=1e-12,
+                                   atol=1e-15, err_msg=tag)
+        np.testing.assert_array_equal(d['closed_fraction'] == 1, d['closed'] == 1, err_msg=tag)
+        cf = d['closed_fraction']
+        assert not np.any(np.signbit(cf)), tag  # no −0 written
+        if tag != 'dim3':  # (the 3D run is 2 ms: closed at rest, then open)
+            assert np.any((cf > 0) & (cf < 1)), (tag, 'the runs close part of the glottis')
         assert np.all(q[closed == 1] == 0), tag
         length = 0.016 * (1 - 0.04)
         if tag == 'dim3':
