@@ -25,6 +25,8 @@ pub struct GlottalFlow {
     pub x_sep: f64,
     /// Every slice closed: no flow.
     pub closed: bool,
+    /// The closed slices' share of the width, Σ w_j (closed) / Σ w_j [-]; 1 when `closed`.
+    pub closed_fraction: f64,
     /// The pressures below and above the glottis the flow was solved for [Pa].
     pub p_sub: f64,
     pub p_supra: f64,
@@ -57,6 +59,7 @@ pub fn solve_glottis(
     out.slices
         .resize_with(channels.len(), FlowSolution::default);
     let (mut q, mut area, mut gap_min) = (0.0, 0.0, f64::INFINITY);
+    let (mut closed_width, mut width) = (0.0, 0.0);
     for (j, (ch, sol)) in channels.iter().zip(out.slices.iter_mut()).enumerate() {
         let p = FlowParams {
             length: slices.width[j],
@@ -66,12 +69,17 @@ pub fn solve_glottis(
         q += sol.q;
         area += slices.width[j] * sol.h_min.max(0.0);
         gap_min = gap_min.min(sol.h_min);
+        width += slices.width[j];
+        if sol.closed {
+            closed_width += slices.width[j];
+        }
     }
     out.q = q;
     out.area = area;
     out.gap_min = gap_min;
     out.x_sep = out.slices[slices.middle()].x_sep;
     out.closed = out.slices.iter().all(|s| s.closed);
+    out.closed_fraction = closed_width / width;
     out.p_sub = p_sub;
     out.p_supra = p_supra;
 }

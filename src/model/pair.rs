@@ -479,11 +479,11 @@ impl VocalFoldPair {
     /// where it is, its smallest gap and its flow (`SliceFlow`; a diagnostic of
     /// where the glottis closes along the fold).
     pub fn slice_flows(&mut self, s: &PairState, inputs: &Inputs) -> Vec<SliceFlow> {
-        let (z, width) = (self.slices.z.clone(), self.slices.width.clone());
-        self.flow(s, inputs)
+        self.flow(s, inputs);
+        self.glottal
             .slices
             .iter()
-            .zip(z.iter().zip(&width))
+            .zip(self.slices.z.iter().zip(&self.slices.width))
             .map(|(sol, (&z, &width))| SliceFlow {
                 z,
                 width,
@@ -1057,17 +1057,7 @@ impl VocalFoldPair {
             n_contact: 2 * n_contact as i32,
             closed: sol.closed,
             contact_force: self.contact.total_force(&self.delta),
-            closed_fraction: {
-                let widths = &self.slices.width;
-                let closed: f64 = sol
-                    .slices
-                    .iter()
-                    .zip(widths)
-                    .filter(|(s, _)| s.closed)
-                    // fold from +0 (an empty f64 sum is −0)
-                    .fold(0.0, |sum, (_, w)| sum + w);
-                closed / widths.iter().sum::<f64>()
-            },
+            closed_fraction: sol.closed_fraction,
             wave_sub_out: match &self.ports {
                 Some(z) => inputs.wave_sub_in - z.z_sub * sol.q,
                 None => inputs.wave_sub_in,

@@ -35,12 +35,17 @@ def test_the_cli_slow_start_is_the_fmu_driven_by_a_ramped_input(cli_path, fmu_pa
         np.testing.assert_allclose(cli[name], fmu[name], rtol=0, atol=1e-7 * scale, err_msg=name)
 
 
-def slice_run(cli_path, tmp_path, tag, settings=(), stop=0.03):
-    out, sl = tmp_path / f'{tag}.csv', tmp_path / f'{tag}_slices.csv'
-    args = [cli_path, 'simulate', '--stop-time', str(stop), '--out', str(out), '--quiet', '--slices-out', str(sl)]
+def run_cli(cli_path, out, settings, stop, *extra):
+    """`vocalfold simulate` of `stop` seconds with NAME=VALUE `settings`, to `out`."""
+    args = [cli_path, 'simulate', '--stop-time', str(stop), '--out', str(out), '--quiet', *extra]
     for s in settings:
         args += ['--set', s]
     subprocess.run(args, check=True)
+
+
+def slice_run(cli_path, tmp_path, tag, settings=(), stop=0.03):
+    out, sl = tmp_path / f'{tag}.csv', tmp_path / f'{tag}_slices.csv'
+    run_cli(cli_path, out, settings, stop, '--slices-out', str(sl))
     d = np.genfromtxt(out, delimiter=',', names=True, deletechars='')
     e = np.genfromtxt(sl, delimiter=',', names=True, deletechars='')
     n = int(e['slice'].max()) + 1
@@ -91,10 +96,7 @@ def test_the_slices_csv_adds_up_to_the_outputs(cli_path, tmp_path):
         if tag != 'dim3':
             # The diagnostic does not perturb the run.
             plain = tmp_path / f'{tag}_plain.csv'
-            args = [cli_path, 'simulate', '--stop-time', str(stop), '--out', str(plain), '--quiet']
-            for s in settings:
-                args += ['--set', s]
-            subprocess.run(args, check=True)
+            run_cli(cli_path, plain, settings, stop)
             assert plain.read_bytes() == (tmp_path / f'{tag}.csv').read_bytes(), tag
     # Mirrored slices stand for z and L − z (the lower z given); a 2D polyp's are each their own.
     _, e, n = slice_run(cli_path, tmp_path, 'default', stop=1e-4)
