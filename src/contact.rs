@@ -18,6 +18,16 @@
 //! flexibilities C K̂⁻¹ Cᵀ. F = φ(Δ* + G F) is solved by a semismooth Newton
 //! iteration on the nodes in contact. Only G is needed from a fold, so any fold
 //! model (full or reduced) that supplies its flexibility can use this contact.
+//!
+//! Optionally the contact is damped (`damping` ξ > 0), as an impact is in the law
+//! of Hunt & Crossley 1975 (and as Ishizaka & Flanagan 1972 raise the damping of
+//! their masses in collision): the pressure of slice j is p = max(0, k_c δ (1 + ξ δ̇))
+//! while the folds overlap by δ > 0, so the rebound of a collision loses energy,
+//! the force still starts from zero at first touch (no jump), and the folds never
+//! pull each other. For a collision at speed v₀ the coefficient of restitution is
+//! e ≈ 1 − (2/3) ξ v₀ (Hunt & Crossley; Lankarani & Nikravesh 1990 for ξ v₀ ≪ 1).
+//! Inside a step δ̇ follows Newmark's trapezoidal rule from the step's start,
+//! Δ̇ = (2/Δt)(Δ − Δ_n) − Δ̇_n (`ContactRate`).
 
 use nalgebra::{DMatrix, DVector};
 use std::fmt;
@@ -37,6 +47,24 @@ pub struct ContactLaw {
     /// The rest gap each slice adds to g_k [m], e_jk at `j * n + k`; empty: none
     /// (every slice sees g_k).
     pub slice_gap: Vec<f64>,
+    /// Hunt–Crossley damping ξ [s/m]: p = k_c δ (1 + ξ δ̇); 0: undamped.
+    pub damping: f64,
+}
+
+/// The contact coordinates at the start of a step and the step's Newmark factor,
+/// for the damped law: Δ_n [m], Δ̇_n [m/s] and 2/Δt [1/s].
+#[derive(Debug, Clone, Copy)]
+pub struct ContactRate<'a> {
+    pub delta: &'a [f64],
+    pub rate: &'a [f64],
+    pub two_over_dt: f64,
+}
+
+impl ContactRate<'_> {
+    /// Δ̇_k at the step's end for Δ_k = `delta` (trapezoidal rule).
+    fn rate_at(&self, k: usize, delta: f64) -> f64 {
+        self.two_over_dt * (delta - self.delta[k]) - self.rate[k]
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -95,12 +123,50 @@ impl ContactLaw {
         (c * f, c * df)
     }
 
+    /// F_k [N] and dF_k/dΔ [N/m] of node pair k with the damping, at Δ and its
+    /// rate Δ̇ = `rate`, whose derivative in Δ is `rate_slope` (2/Δt in a step).
+    pub fn damped_force(&self, k: usize, delta: f64, rate: f64, rate_slope: f64) -> (f64, f64) {
+        let xi = self.damping;
+        let (mut f, mut df) = (0.0, 0.0);
+        for (j, (&w, &s)) in self.widths.iter().zip(&self.shapes).enumerate() {
+            let overlap = -(self.slice_rest_gap(j, k) + s * delta);
+            // δ̇ = −s Δ̇: the overlap grows as the folds approach.
+            let factor = 1.0 - xi * s * rate;
+            if overlap > 0.0 && factor > 0.0 {
+                f += w * s * overlap * factor;
+                // d(δ (1 + ξ δ̇))/dΔ = −s (1 + ξ δ̇) − δ ξ s dΔ̇/dΔ.
+                df -= w * s * s * (factor + overlap * xi * rate_slope);
+            }
+        }
+        let c = self.stiffness * self.tributary[k];
+        (c * f, c * df)
+    }
+
     /// The physical contact force k_c Σ_k a_k Σ_j w_j overlap [N] at the gaps Δ.
     pub fn total_force(&self, delta: &[f64]) -> f64 {
         let mut total = 0.0;
         for (k, &d) in delta.iter().enumerate() {
             for (j, (w, s)) in self.widths.iter().zip(&self.shapes).enumerate() {
                 total += self.tributary[k] * w * (-(self.slice_rest_gap(j, k) + s * d)).max(0.0);
+            }
+        }
+        self.stiffness * total
+    }
+
+    /// `total_force` with the damping at the rates Δ̇ [N] (the undamped one when
+    /// `damping` = 0).
+    pub fn total_damped_force(&self, delta: &[f64], rate: &[f64]) -> f64 {
+        if self.damping <= 0.0 {
+            return self.total_force(delta);
+        }
+        let mut total = 0.0;
+        for (k, (&d, &r)) in delta.iter().zip(rate).enumerate() {
+            for (j, (w, s)) in self.widths.iter().zip(&self.shapes).enumerate() {
+                let overlap = -(self.slice_rest_gap(j, k) + s * d);
+                let factor = 1.0 - self.damping * s * r;
+                if overlap > 0.0 && factor > 0.0 {
+                    total += self.tributary[k] * w * overlap * factor;
+                }
             }
         }
         self.stiffness * total
@@ -118,6 +184,17 @@ impl ContactLaw {
         delta_star: &[f64],
         g: &DMatrix<f64>,
     ) -> Result<(Vec<f64>, Vec<f64>), ContactError> {
+        self.solve_damped(delta_star, g, None)
+    }
+
+    /// `solve` with the dashpot over a step (`rate`; None or `damping` = 0: undamped).
+    pub fn solve_damped(
+        &self,
+        delta_star: &[f64],
+        g: &DMatrix<f64>,
+        rate: Option<ContactRate>,
+    ) -> Result<(Vec<f64>, Vec<f64>), ContactError> {
+        let rate = rate.filter(|_| self.damping > 0.0);
         let n = self.n();
         let mut f = vec![0.0; n];
         let mut delta = delta_star.to_vec();
@@ -132,7 +209,12 @@ impl ContactLaw {
         let mut active = Vec::with_capacity(n);
         for _ in 0..MAX_ITERATIONS {
             for k in 0..n {
-                (phi[k], dphi[k]) = self.force(k, delta[k]);
+                (phi[k], dphi[k]) = match &rate {
+                    None => self.force(k, delta[k]),
+                    Some(c) => {
+                        self.damped_force(k, delta[k], c.rate_at(k, delta[k]), c.two_over_dt)
+                    }
+                };
                 r[k] = f[k] - phi[k];
             }
             let scale = phi.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
@@ -198,6 +280,7 @@ mod tests {
             widths: vec![0.014],
             shapes: vec![1.0],
             slice_gap: Vec::new(),
+            damping: 0.0,
         }
     }
 
@@ -240,6 +323,7 @@ mod tests {
             widths: vec![0.004, 0.003],
             shapes: vec![1.0, 1.0],
             slice_gap: vec![3e-5, 0.0],
+            damping: 0.0,
         };
         let (f, df) = l.force(0, -5e-5);
         let expected = 2e8 * 3e-4 * (0.004 * 1e-5 + 0.003 * 4e-5);
@@ -263,6 +347,7 @@ mod tests {
             widths: vec![0.004, 0.003],
             shapes: vec![0.5, 1.0],
             slice_gap: Vec::new(),
+            damping: 0.0,
         };
         let delta = -5e-5; // overlaps 1.5e-5 at s = 0.5, 4e-5 at s = 1
         let (f, df) = l.force(0, delta);
@@ -270,5 +355,84 @@ mod tests {
         assert!((f - expected).abs() < 1e-12 * expected);
         assert!((df + 2e8 * 3e-4 * (0.004 * 0.25 + 0.003)).abs() < 1e-6);
         assert_eq!(l.force(0, 0.0), (0.0, 0.0));
+    }
+
+    /// A mass m [kg] at speed v0 [m/s] (toward the other fold) into one node pair
+    /// of spring k = k_c a w: its rebound speed over v0 (the restitution), stepped by
+    /// Newmark with the damped contact solved implicitly in each step, as the pair
+    /// steps it (Δ = Δ* + G F, G = Δt²/(4m) for a free mass).
+    fn newmark_restitution(xi: f64, v0: f64, m: f64, dt: f64) -> f64 {
+        let l = ContactLaw {
+            damping: xi,
+            ..law(1)
+        };
+        let g = DMatrix::from_element(1, 1, dt * dt / (4.0 * m));
+        let (mut d, mut v, mut a) = (0.0, -v0, 0.0);
+        for _ in 0..100_000 {
+            let star = d + dt * v + 0.25 * dt * dt * a;
+            let rate = ContactRate {
+                delta: &[d],
+                rate: &[v],
+                two_over_dt: 2.0 / dt,
+            };
+            let (f, next) = l.solve_damped(&[star], &g, Some(rate)).unwrap();
+            let a_next = f[0] / m;
+            v += 0.5 * dt * (a + a_next);
+            (d, a) = (next[0], a_next);
+            if d > 0.0 && v > 0.0 {
+                return v / v0;
+            }
+        }
+        panic!("no rebound");
+    }
+
+    /// The same collision by RK4 on m δ̈ = −k δ (1 + ξ δ̇) at a fine step (a second method).
+    fn rk4_restitution(xi: f64, v0: f64, m: f64, k: f64) -> f64 {
+        let rhs = |x: f64, u: f64| {
+            let p = if x > 0.0 {
+                (k * x * (1.0 + xi * u)).max(0.0)
+            } else {
+                0.0
+            };
+            -p / m
+        };
+        let h = 1e-9;
+        let (mut x, mut u) = (0.0, v0);
+        loop {
+            let (k1x, k1u) = (u, rhs(x, u));
+            let (k2x, k2u) = (u + 0.5 * h * k1u, rhs(x + 0.5 * h * k1x, u + 0.5 * h * k1u));
+            let (k3x, k3u) = (u + 0.5 * h * k2u, rhs(x + 0.5 * h * k2x, u + 0.5 * h * k2u));
+            let (k4x, k4u) = (u + h * k3u, rhs(x + h * k3x, u + h * k3u));
+            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            u += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u);
+            if x <= 0.0 && u < 0.0 {
+                return -u / v0;
+            }
+        }
+    }
+
+    #[test]
+    fn a_damped_collision_rebounds_with_the_hunt_crossley_restitution() {
+        // k = 1e8 · 1e-4 · 0.014 = 140 N/m on 1e-5 kg: a contact of π√(m/k) = 0.84 ms.
+        let (m, k, v0) = (1e-5, 1e8 * 1e-4 * 0.014, 0.3);
+        for xi in [0.1, 1.0] {
+            let e = newmark_restitution(xi, v0, m, 1e-7);
+            let reference = rk4_restitution(xi, v0, m, k);
+            assert!(
+                (e - reference).abs() < 1e-4,
+                "ξ = {xi}: Newmark {e}, RK4 {reference}"
+            );
+            if xi * v0 < 0.05 {
+                // Hunt & Crossley's small-damping result, e ≈ 1 − (2/3) ξ v0.
+                let first_order = 1.0 - 2.0 / 3.0 * xi * v0;
+                assert!(
+                    (e - first_order).abs() < 2.0 * (xi * v0).powi(2),
+                    "ξ = {xi}: {e} vs {first_order}"
+                );
+            }
+            assert!(e < 1.0 && e > 0.0);
+        }
+        // Undamped, the penalty spring gives the speed back.
+        assert!((newmark_restitution(0.0, v0, m, 1e-7) - 1.0).abs() < 1e-6);
     }
 }

@@ -17,6 +17,14 @@
 //!   end, Q < 0.
 //!
 //! Areas are A = l_g h with l_g the fold length and h the gap between the folds.
+//!
+//! Optionally (`solve_flow_with`) the air in the attached channel has mass:
+//! the unsteady Bernoulli equation along the channel adds ρ ∂u/∂t, so that
+//!   P_up − P_down = I dQ/dt + (ρ/2) Q²/A_S² + R_v Q,  I = ρ ∫ ds/A from the
+//! inlet to the separation point (the glottal inertance of Ishizaka & Flanagan
+//! 1972, eq. 2, over the channel's own shape), and the pressure march loses
+//! ρ (dQ/dt) ∫ ds/A as well. Q is then a state, stepped by backward Euler
+//! (`solve_flow_with`).
 
 /// Constants of the flow model, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,6 +79,42 @@ pub struct FlowSolution {
     length: f64,
     mu: f64,
     viscous: bool,
+    /// With inertia: ρ ∫ ds/A from s₀ to each station [kg/m⁴] (as `resistance`),
+    /// ρ/l_g, the inertance I to separation [kg/m⁴] and d|Q|/dt over the step in
+    /// the direction solved [m³/s²]; I and dQ/dt are 0 without inertia.
+    inertance: Vec<f64>,
+    rho_over_l: f64,
+    pub i_sep: f64,
+    q_dot: f64,
+}
+
+/// The air's inertia (`solve_flow_with`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Inertia {
+    /// A step of Δt = `dt` [s] from the flow `q_prev` [m³/s] at its start.
+    Step { q_prev: f64, dt: f64 },
+    /// The flow `q` [m³/s] as it is (a state): dQ/dt from the channel's law,
+    /// I dQ/dt = ΔP − (ρ/2) Q|Q|/A_S² − R_v Q.
+    At { q: f64 },
+}
+
+impl Inertia {
+    /// The flow the air already has [m³/s].
+    fn moving(&self) -> f64 {
+        match *self {
+            Inertia::Step { q_prev, .. } => q_prev,
+            Inertia::At { q } => q,
+        }
+    }
+}
+
+/// ∫ ds / h over [0, Δs] for h linear from h_a to h_b.
+fn inv_integral(ds: f64, ha: f64, hb: f64) -> f64 {
+    if (ha - hb).abs() <= 1e-9 * ha.max(hb) {
+        ds * 2.0 / (ha + hb)
+    } else {
+        ds * (ha / hb).ln() / (ha - hb)
+    }
 }
 
 /// ∫ ds / h³ over [0, Δs] for h linear from h_a to h_b.
@@ -125,6 +169,11 @@ impl FlowSolution {
                     * inv_cube_integral(s.max(self.s[0]) - self.s[i], self.h[i], h);
             p -= self.q.abs() * r;
         }
+        if self.q_dot != 0.0 {
+            let l = self.inertance[i]
+                + self.rho_over_l * inv_integral(s.max(self.s[0]) - self.s[i], self.h[i], h);
+            p -= self.q_dot * l;
+        }
         p
     }
 
@@ -175,8 +224,32 @@ pub fn solve_flow(
     h_closed: f64,
     out: &mut FlowSolution,
 ) {
+    solve_flow_with(params, x, h, p_sub, p_supra, h_closed, None, out)
+}
+
+/// `solve_flow` with the air's inertia (module doc; None: quasi-steady, the same). `Inertia::Step`:
+/// I (Q − Q_prev)/Δt + (ρ/2) Q²/A_S² + R_v Q = P_up − P_down by backward Euler,
+/// in closed form; where the pressures would reverse the moving column within
+/// the step, it stops (Q = 0) and the next step starts it the other way.
+/// `Inertia::At`: Q as given and dQ/dt from the same law. The channel is solved
+/// in the direction the air already moves (that of the pressure difference when
+/// it is at rest). A closed channel stops the column (Q = 0).
+#[allow(clippy::too_many_arguments)]
+pub fn solve_flow_with(
+    params: &FlowParams,
+    x: &[f64],
+    h: &[f64],
+    p_sub: f64,
+    p_supra: f64,
+    h_closed: f64,
+    inertia: Option<Inertia>,
+    out: &mut FlowSolution,
+) {
     debug_assert_eq!(x.len(), h.len());
-    let forward = p_sub >= p_supra;
+    let forward = match inertia {
+        Some(i) if i.moving() != 0.0 => i.moving() > 0.0,
+        _ => p_sub >= p_supra,
+    };
     let dir = if forward { 1.0 } else { -1.0 };
     let (p_up, p_down) = if forward {
         (p_sub, p_supra)
@@ -187,6 +260,8 @@ pub fn solve_flow(
     let mut s = std::mem::take(&mut out.s);
     let mut hs = std::mem::take(&mut out.h);
     let mut resistance = std::mem::take(&mut out.resistance);
+    let mut inertance = std::mem::take(&mut out.inertance);
+    inertance.clear();
     s.clear();
     s.extend(x.iter().map(|&v| dir * v));
     hs.clear();
@@ -220,6 +295,10 @@ pub fn solve_flow(
         length: l,
         mu: params.mu,
         viscous: params.viscous,
+        inertance,
+        rho_over_l: params.rho / l,
+        i_sep: 0.0,
+        q_dot: 0.0,
     };
     let sol = out;
     if n < 2 {
@@ -288,7 +367,37 @@ pub fn solve_flow(
     let dp = p_up - p_down;
     let a_s = l * h_sep;
     let k = 0.5 * params.rho / (a_s * a_s);
-    let q = flow_for(k, r_v, dp);
+    let q = match inertia {
+        None => flow_for(k, r_v, dp),
+        Some(inertia) => {
+            // ρ ∫ ds/A along the wetted channel (the gaps the march uses), to separation.
+            let rho_l = params.rho / l;
+            sol.inertance.resize(n, 0.0);
+            for i in 1..wetted {
+                sol.inertance[i] =
+                    sol.inertance[i - 1] + rho_l * inv_integral(s[i] - s[i - 1], hs[i - 1], hs[i]);
+            }
+            let (i, h_at) = sol.locate(s_sep, &mut 0);
+            let i_sep = sol.inertance[i] + rho_l * inv_integral(s_sep - sol.s[i], sol.h[i], h_at);
+            sol.i_sep = i_sep;
+            // The flow the air has, in the direction solved (≥ 0 by its choice).
+            let moving = (dir * inertia.moving()).max(0.0);
+            match inertia {
+                Inertia::Step { dt, .. } => {
+                    let q = flow_for(k, r_v + i_sep / dt, dp + i_sep * moving / dt);
+                    sol.q_dot = (q - moving) / dt;
+                    q
+                }
+                Inertia::At { .. } => {
+                    // (No air column where the channel separates at its inlet.)
+                    if i_sep > 0.0 {
+                        sol.q_dot = (dp - k * moving * moving - r_v * moving) / i_sep;
+                    }
+                    moving
+                }
+            }
+        }
+    };
     sol.k = k;
     sol.r_v = r_v;
     sol.q = dir * q;
@@ -500,5 +609,109 @@ mod tests {
         let sol = solved(&params(true), &x, &h, 300.0, 300.0, 1e-6);
         assert_eq!(sol.q, 0.0);
         assert_eq!(sol.pressure_at(2e-3), 300.0);
+    }
+
+    /// A uniform slit of gap `h` and depth 3 mm (stations every 0.1 mm).
+    fn slit(h: f64) -> (Vec<f64>, Vec<f64>) {
+        let x: Vec<f64> = (0..=30).map(|i| i as f64 * 1e-4).collect();
+        let hs = vec![h; x.len()];
+        (x, hs)
+    }
+
+    /// Steps the inviscid slit's air from rest under ΔP with Δt, to `t_end`.
+    fn start_up(dt: f64, t_end: f64, dp: f64) -> f64 {
+        let p = params(false);
+        let (x, h) = slit(2e-4);
+        let mut q = 0.0;
+        let mut sol = FlowSolution::default();
+        for _ in 0..(t_end / dt).round() as usize {
+            let inertia = Inertia::Step { q_prev: q, dt };
+            solve_flow_with(&p, &x, &h, dp, 0.0, 0.0, Some(inertia), &mut sol);
+            q = sol.q;
+        }
+        q
+    }
+
+    #[test]
+    fn the_air_of_a_rigid_slit_starts_up_as_the_analytic_solution() {
+        // I dQ/dt = ΔP − k Q² from rest: Q = Q∞ tanh(t/τ), Q∞ = √(ΔP/k),
+        // τ = I/√(kΔP); I = ρ T/A, k = ρ/(2A²) for the slit (separation at its exit).
+        let p = params(false);
+        let (a, depth, dp) = (p.length * 2e-4, 3e-3, 800.0);
+        let (i, k) = (p.rho * depth / a, 0.5 * p.rho / (a * a));
+        let (q_inf, tau) = ((dp / k).sqrt(), i / (k * dp).sqrt());
+        let exact = q_inf * (1.0f64).tanh();
+        let mut errors = Vec::new();
+        for n in [100.0, 200.0, 400.0] {
+            let q = start_up(tau / n, tau, dp);
+            errors.push((q - exact).abs() / exact);
+        }
+        assert!(errors[0] < 0.01, "Δt = τ/100: error {:e}", errors[0]);
+        // Backward Euler: first order (the error halves with Δt).
+        for w in errors.windows(2) {
+            let rate = w[0] / w[1];
+            assert!(
+                (rate - 2.0).abs() < 0.1,
+                "order: error ratio {rate} ({errors:?})"
+            );
+        }
+        // Long after the start, the quasi-steady flow.
+        let late = start_up(tau / 20.0, 20.0 * tau, dp);
+        assert!((late / q_inf - 1.0).abs() < 1e-9, "{late} vs {q_inf}");
+    }
+
+    #[test]
+    fn the_inertial_pressure_march_ends_at_the_downstream_pressure() {
+        // α = 1 and no viscosity: the march gives P_up − p(s_sep) = ρQ²/2 (1/A_S² − 1/A₀²)
+        // + I dQ/dt, and the step's law P_up − P_down = ρQ²/(2A_S²) + I dQ/dt, so
+        // p(s_sep) − P_down = ρQ²/(2A₀²), whatever the air's acceleration.
+        let p = FlowParams {
+            alpha_vc: 1.0,
+            ..params(false)
+        };
+        let (x, h) = channel();
+        let dt = 2e-5;
+        let solved = |inertia| {
+            let mut sol = FlowSolution::default();
+            solve_flow_with(&p, &x, &h, 800.0, 100.0, 0.0, Some(inertia), &mut sol);
+            sol
+        };
+        for q_prev in [0.0, 1e-4, 3e-4] {
+            let sol = solved(Inertia::Step { q_prev, dt });
+            assert!(sol.i_sep > 0.0 && !sol.closed);
+            let a0 = p.length * h[0];
+            let expected = 100.0 + 0.5 * p.rho * sol.q * sol.q / (a0 * a0);
+            let got = sol.pressure_at(sol.x_sep);
+            assert!(
+                (got - expected).abs() < 1e-9 * 800.0,
+                "Q_prev {q_prev}: {got} vs {expected}"
+            );
+            // The same flow as a state: its dQ/dt is the step's (the law is the same).
+            let at = solved(Inertia::At { q: sol.q });
+            let q_dot = (sol.q - q_prev) / dt;
+            assert!(
+                (at.q_dot - q_dot).abs() < 1e-9 * q_dot.abs().max(1.0),
+                "{} vs {q_dot}",
+                at.q_dot
+            );
+            assert_eq!(at.q, sol.q);
+        }
+    }
+
+    #[test]
+    fn a_closed_channel_stops_the_air_and_a_moving_column_keeps_its_direction() {
+        let p = params(true);
+        let (x, mut h) = channel();
+        let mut sol = FlowSolution::default();
+        // The column moves up against a pressure that has just reversed: it slows, not reverses.
+        let step = Inertia::Step {
+            q_prev: 2e-4,
+            dt: 2e-5,
+        };
+        solve_flow_with(&p, &x, &h, 100.0, 300.0, 0.0, Some(step), &mut sol);
+        assert!(sol.q > 0.0 && sol.q < 2e-4, "{}", sol.q);
+        h[20] = -1e-5;
+        solve_flow_with(&p, &x, &h, 800.0, 0.0, 0.0, Some(step), &mut sol);
+        assert!(sol.closed && sol.q == 0.0);
     }
 }

@@ -98,6 +98,7 @@ fn the_node_planes_pressure_loads_integrate_the_pressure() {
                 a: zero,
             }
         }),
+        flows: Vec::new(),
     };
     let forces = pair.forces_at(&rest, &Inputs::pressures(p, p)).clone();
     let fold = &pair.folds[0];

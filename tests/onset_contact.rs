@@ -114,3 +114,26 @@ fn from_a_slow_start_the_linear_mode_grows_at_its_predicted_rate_and_frequency()
         lead.growth
     );
 }
+
+#[test]
+fn the_onset_analysis_refuses_the_terms_its_linearization_lacks() {
+    // Contact damping adds velocity terms, the glottal air's inertia flow states:
+    // neither is in the quasi-static linearization, so both are refused by name.
+    for (name, set) in [
+        (
+            "contact_damping",
+            (|p: &mut Parameters| p.contact_damping = 1.0) as fn(&mut Parameters),
+        ),
+        ("glottal_inertance", |p: &mut Parameters| {
+            p.glottal_inertance = true
+        }),
+    ] {
+        let mut p = Parameters::default();
+        set(&mut p);
+        let mut pair = VocalFoldPair::new(&p, None).unwrap();
+        let e = pair
+            .static_equilibrium(&Inputs::pressures(300.0, 0.0), None)
+            .unwrap_err();
+        assert!(e.to_string().contains(name), "{e}");
+    }
+}

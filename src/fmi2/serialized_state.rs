@@ -14,7 +14,7 @@ use super::state_machine::State;
 
 pub const MAGIC: &[u8; 8] = b"VFMUSTAT";
 /// Raised whenever the layout or a model's byte form changes incompatibly.
-pub const FORMAT_VERSION: u32 = 4;
+pub const FORMAT_VERSION: u32 = 5;
 
 /// What the envelope carries besides the model's bytes.
 #[derive(Debug, Clone, PartialEq)]

@@ -8,7 +8,27 @@ mod slices;
 pub use channel::{glottal_gap, mirrored_gap};
 pub use slices::Slices;
 
-use crate::flow::{solve_flow, FlowParams, FlowSolution};
+use crate::flow::{solve_flow, solve_flow_with, FlowParams, FlowSolution, Inertia};
+
+/// The air's inertia in every slice (`flow::Inertia`): each slice's flow [m³/s]
+/// (at the step's start, or as it is) and the step [s] (None: the flow as it is).
+#[derive(Debug, Clone, Copy)]
+pub struct SliceInertia<'a> {
+    pub q: &'a [f64],
+    pub dt: Option<f64>,
+}
+
+impl SliceInertia<'_> {
+    fn of(&self, j: usize) -> Inertia {
+        match self.dt {
+            Some(dt) => Inertia::Step {
+                q_prev: self.q[j],
+                dt,
+            },
+            None => Inertia::At { q: self.q[j] },
+        }
+    }
+}
 
 /// The flow of every slice and what the outputs report of them.
 #[derive(Debug, Clone, Default)]
@@ -47,6 +67,8 @@ pub struct ChannelBuffers {
 /// Solves each slice's flow for its channel (`channels[j]` = stations and gaps)
 /// between `p_sub` and `p_supra` [Pa] into `out`, whose per-slice solutions are
 /// reused (no allocation in the time loop); a slice is closed where its gap ≤ `h_closed`.
+/// With `inertia`, each slice's air column is stepped from its flow at the step's start.
+#[allow(clippy::too_many_arguments)]
 pub fn solve_glottis(
     params: &FlowParams,
     slices: &Slices,
@@ -54,6 +76,7 @@ pub fn solve_glottis(
     p_sub: f64,
     p_supra: f64,
     h_closed: f64,
+    inertia: Option<SliceInertia>,
     out: &mut GlottalFlow,
 ) {
     out.slices
@@ -65,7 +88,8 @@ pub fn solve_glottis(
             length: slices.width[j],
             ..*params
         };
-        solve_flow(&p, &ch.xs, &ch.hs, p_sub, p_supra, h_closed, sol);
+        let air = inertia.map(|i| i.of(j));
+        solve_flow_with(&p, &ch.xs, &ch.hs, p_sub, p_supra, h_closed, air, sol);
         q += sol.q;
         area += slices.width[j] * sol.h_min.max(0.0);
         gap_min = gap_min.min(sol.h_min);
@@ -108,10 +132,34 @@ pub fn resolve_port_pressures(
     f_s: f64,
     b: f64,
     h_closed: f64,
+    inertia: Option<SliceInertia>,
     scratch: &mut GlottalFlow,
 ) -> (f64, f64) {
     let drive = 2.0 * (f_s - b);
     let z = ports.z_sub + ports.z_supra;
+    if let Some(inertia) = inertia {
+        let q = match inertia.dt {
+            Some(dt) => port_flow_inertial(
+                params, slices, channels, z, drive, h_closed, inertia.q, dt, scratch,
+            ),
+            // The flow as it is: Q does not depend on the pressures (a closed
+            // slice has none).
+            None => {
+                solve_glottis(
+                    params,
+                    slices,
+                    channels,
+                    0.0,
+                    0.0,
+                    h_closed,
+                    Some(inertia),
+                    scratch,
+                );
+                scratch.q
+            }
+        };
+        return (2.0 * f_s - ports.z_sub * q, 2.0 * b + ports.z_supra * q);
+    }
     // Each slice's law in the direction of the drive (it cannot reverse: Q has the sign of ΔP).
     let dir: f64 = if drive >= 0.0 { 1.0 } else { -1.0 };
     scratch
@@ -146,8 +194,95 @@ pub fn resolve_port_pressures(
             (q + crate::flow::flow_for(k, r, d), dq + 1.0 / root)
         })
     };
-    let (mut lo, mut hi) = (0.0, target);
-    let mut d = target;
+    let d = port_root(q_of, z, target, (0.0, target), target, target.max(1e-9));
+    let q = dir * q_of(d).0;
+    (2.0 * f_s - ports.z_sub * q, 2.0 * b + ports.z_supra * q)
+}
+
+/// The total flow Q of `resolve_port_pressures` with the air's inertia: ΔP = drive − Z Q,
+/// each slice's column stepped by backward Euler from its flow at the step's start
+/// (`flow::solve_flow_with`) in the direction it moves, q_j(ΔP) = σ_j q⁺(σ_j ΔP +
+/// I_j |q_j,prev|/Δt) with the positive root q⁺ of k q² + (R_v + I/Δt) q = ·; Q(ΔP) is
+/// increasing, so ΔP + Z Q(ΔP) = drive has one root, bracketed and found by Newton.
+#[allow(clippy::too_many_arguments)]
+fn port_flow_inertial(
+    params: &FlowParams,
+    slices: &Slices,
+    channels: &[ChannelBuffers],
+    z: f64,
+    drive: f64,
+    h_closed: f64,
+    q_prev: &[f64],
+    dt: f64,
+    scratch: &mut GlottalFlow,
+) -> f64 {
+    scratch
+        .slices
+        .resize_with(channels.len(), FlowSolution::default);
+    // Each slice's law in its own direction: σ_j that of its column, or of the drive at rest.
+    let rest_dir = if drive >= 0.0 { 1.0 } else { -1.0 };
+    let mut laws = Vec::with_capacity(channels.len());
+    for (j, (ch, sol)) in channels.iter().zip(scratch.slices.iter_mut()).enumerate() {
+        let p = FlowParams {
+            length: slices.width[j],
+            ..*params
+        };
+        let q_prev = q_prev[j];
+        let dir: f64 = if q_prev != 0.0 {
+            q_prev.signum()
+        } else {
+            rest_dir
+        };
+        let step = Inertia::Step { q_prev, dt };
+        let (up, down) = (dir.max(0.0), (-dir).max(0.0));
+        solve_flow_with(&p, &ch.xs, &ch.hs, up, down, h_closed, Some(step), sol);
+        if sol.k.is_finite() {
+            let c = sol.i_sep / dt;
+            laws.push((dir, sol.k, sol.r_v + c, c * (dir * q_prev).max(0.0)));
+        }
+    }
+    let q_of = |dp: f64| -> (f64, f64) {
+        laws.iter().fold((0.0, 0.0), |(q, dq), &(dir, k, r, push)| {
+            let rhs = dir * dp + push;
+            if rhs <= 0.0 {
+                return (q, dq);
+            }
+            let root = (r * r + 4.0 * k * rhs).sqrt();
+            (q + dir * crate::flow::flow_for(k, r, rhs), dq + 1.0 / root)
+        })
+    };
+    let g = |dp: f64| dp + z * q_of(dp).0 - drive;
+    // A bracket [lo, hi] with g(lo) ≤ 0 ≤ g(hi), widened from the drive.
+    let scale = drive.abs().max(1.0);
+    let (mut lo, mut hi) = (drive.min(0.0) - scale, drive.max(0.0) + scale);
+    // (g → −∞ and +∞ at the ends: every slice's flow is bounded on one side.)
+    for _ in 0..64 {
+        if g(lo) <= 0.0 {
+            break;
+        }
+        lo -= 2.0 * (hi - lo);
+    }
+    for _ in 0..64 {
+        if g(hi) >= 0.0 {
+            break;
+        }
+        hi += 2.0 * (hi - lo);
+    }
+    q_of(port_root(q_of, z, drive, (lo, hi), 0.5 * (lo + hi), scale)).0
+}
+
+/// The root d of g(d) = d + Z Q(d) − `target` in the bracket (lo, hi), g increasing,
+/// from `start`: Newton with dg/dd = 1 + Z dQ/dd (`q_of` gives Q and dQ/dd), kept
+/// inside the bracket by bisection, to |g| ≤ 1e-12 `scale` or a bracket of 1e-14 `scale`.
+fn port_root(
+    q_of: impl Fn(f64) -> (f64, f64),
+    z: f64,
+    target: f64,
+    bracket: (f64, f64),
+    start: f64,
+    scale: f64,
+) -> f64 {
+    let ((mut lo, mut hi), mut d) = (bracket, start);
     for _ in 0..100 {
         let (q, dq) = q_of(d);
         let g = d + z * q - target;
@@ -156,7 +291,7 @@ pub fn resolve_port_pressures(
         } else {
             lo = d;
         }
-        if g.abs() <= 1e-12 * target.max(1e-9) || hi - lo <= 1e-14 * target.max(1e-9) {
+        if g.abs() <= 1e-12 * scale || hi - lo <= 1e-14 * scale {
             break;
         }
         let newton = d - g / (1.0 + z * dq);
@@ -166,6 +301,96 @@ pub fn resolve_port_pressures(
             0.5 * (lo + hi)
         };
     }
-    let q = dir * q_of(d).0;
-    (2.0 * f_s - ports.z_sub * q, 2.0 * b + ports.z_supra * q)
+    d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> FlowParams {
+        FlowParams {
+            rho: 1.2,
+            mu: 1.8e-5,
+            alpha_vc: 1.2,
+            gamma_sep: 1.2,
+            viscous: true,
+            length: 0.014,
+        }
+    }
+
+    /// Two slices, a convergent–divergent channel each, the second narrower.
+    fn two_channels() -> (Slices, Vec<ChannelBuffers>) {
+        let slices = Slices::sine(0.014, 4);
+        let channels = [1.0, 0.6]
+            .iter()
+            .map(|&scale| {
+                let xs: Vec<f64> = (0..=30).map(|i| i as f64 * 1.5e-4).collect();
+                let hs = xs
+                    .iter()
+                    .map(|&x| scale * (1e-4 + 200.0 * (x - 3e-3).powi(2)))
+                    .collect();
+                ChannelBuffers {
+                    xs,
+                    hs,
+                    ..Default::default()
+                }
+            })
+            .collect();
+        (slices, channels)
+    }
+
+    #[test]
+    fn wave_ports_with_the_air_s_inertia_resolve_pressures_the_slices_agree_with() {
+        // The port solve's Q must be the slices' own flow at the pressures it returns
+        // (a second evaluation of every slice's law), for columns at rest, moving
+        // with the drive and moving against it.
+        let (slices, channels) = two_channels();
+        let ports = PortImpedances {
+            z_sub: 1.2 * 350.0 / 2.5e-4,
+            z_supra: 1.2 * 350.0 / 3e-4,
+        };
+        let dt = 1.0 / 44100.0;
+        for (f_s, b, q_prev) in [
+            (400.0, 0.0, [0.0, 0.0]),
+            (400.0, 50.0, [1e-4, 4e-5]),
+            (20.0, 200.0, [2e-4, 5e-5]),
+            (-300.0, 0.0, [-5e-5, 0.0]),
+        ] {
+            let inertia = SliceInertia {
+                q: &q_prev,
+                dt: Some(dt),
+            };
+            let mut scratch = GlottalFlow::default();
+            let (p_sub, p_supra) = resolve_port_pressures(
+                &params(),
+                &slices,
+                &channels,
+                &ports,
+                f_s,
+                b,
+                0.0,
+                Some(inertia),
+                &mut scratch,
+            );
+            let q_ports = (2.0 * f_s - p_sub) / ports.z_sub;
+            assert!(((2.0 * b + ports.z_supra * q_ports) - p_supra).abs() < 1e-9);
+            let mut flow = GlottalFlow::default();
+            solve_glottis(
+                &params(),
+                &slices,
+                &channels,
+                p_sub,
+                p_supra,
+                0.0,
+                Some(inertia),
+                &mut flow,
+            );
+            assert!(
+                (flow.q - q_ports).abs() <= 1e-9 * q_ports.abs().max(1e-6),
+                "f_s {f_s}, b {b}: slices {} vs ports {q_ports}",
+                flow.q
+            );
+        }
+    }
 }

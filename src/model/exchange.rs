@@ -54,6 +54,13 @@ impl Simulation {
                     .into(),
             ));
         }
+        if self.params.glottal_inertance {
+            return Err(parameter(
+                "Model Exchange declares the reduced folds' states only; glottal_inertance = true \
+                 (the slices' flows as states) runs in Co-Simulation only"
+                    .into(),
+            ));
+        }
         let run = self.build()?;
         let n = per_fold();
         for fold in &run.pair.folds {

@@ -79,6 +79,7 @@ impl VocalFoldPair {
         let s = PairState {
             time: 0.0,
             folds: [st(u), st(u)],
+            flows: Vec::new(),
         };
         self.forces_at(&s, inputs)[LEFT].clone()
     }
@@ -120,6 +121,20 @@ impl VocalFoldPair {
                     .into(),
             ));
         }
+        if self.contact_law().damping > 0.0 {
+            // Its linearization has no velocity terms in the contact.
+            return Err(ModelError::Parameter(
+                "the onset analysis linearizes the undamped contact: set contact_damping = 0"
+                    .into(),
+            ));
+        }
+        if self.has_glottal_inertance() {
+            // Its linearization is of the quasi-steady flow (the air's flow is no state there).
+            return Err(ModelError::Parameter(
+                "the onset analysis linearizes the quasi-steady flow: set glottal_inertance = false"
+                    .into(),
+            ));
+        }
         let n = self.folds[LEFT].n_dofs();
         let mut u = match guess {
             Some(g) => g.folds[LEFT].u.clone(),
@@ -152,6 +167,7 @@ impl VocalFoldPair {
                 return Ok(PairState {
                     time: 0.0,
                     folds: [st.clone(), st],
+                    flows: Vec::new(),
                 });
             }
             // J_m by central differences on the medial DOFs.

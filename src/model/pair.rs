@@ -10,12 +10,12 @@ use super::large_strain::SettleError;
 use super::medial_cache::MedialCache;
 use super::params::{Parameters, LEFT, RIGHT};
 use super::reduction::BasisKind;
-use crate::contact::ContactLaw;
+use crate::contact::{ContactLaw, ContactRate};
 use crate::flow::FlowParams;
 use crate::geometry::LayerProfile;
 use crate::glottis::{
     glottal_gap, mirrored_gap, resolve_port_pressures, solve_glottis, ChannelBuffers, GlottalFlow,
-    PortImpedances, Slices,
+    PortImpedances, SliceInertia, Slices,
 };
 use crate::input_file::resolve;
 use crate::solver::{all_finite, same_bits, CholeskyError, NewmarkError, NewmarkState, Rayleigh};
@@ -105,6 +105,9 @@ pub struct PairState {
     /// Model time [s].
     pub time: f64,
     pub folds: [NewmarkState; 2],
+    /// The air's flow in each slice [m³/s] with `glottal_inertance` (a state
+    /// then); empty without (the quasi-steady flow follows the geometry).
+    pub flows: Vec<f64>,
 }
 
 /// By hand, so that `clone_from` reuses the vectors (`NewmarkState`).
@@ -113,11 +116,13 @@ impl Clone for PairState {
         Self {
             time: self.time,
             folds: self.folds.clone(),
+            flows: self.flows.clone(),
         }
     }
 
     fn clone_from(&mut self, other: &Self) {
         self.time = other.time;
+        self.flows.clone_from(&other.flows);
         let [a, b] = &mut self.folds;
         a.clone_from(&other.folds[0]);
         b.clone_from(&other.folds[1]);
@@ -217,6 +222,12 @@ pub struct VocalFoldPair {
     shared: bool,
     /// Wave ports: the impedances of the tubes at the glottis.
     ports: Option<PortImpedances>,
+    /// The glottal air's inertia (`glottal_inertance`): the slices' flows are states.
+    inertance: bool,
+    /// The slices' flows at the end of the step being taken (committed when it succeeds).
+    next_flows: Vec<f64>,
+    /// Contact damping: Δ and Δ̇ of the contact coordinates at the step's start.
+    contact_start: [Vec<f64>; 2],
     /// The geometry predicted at t + Δt whose loads drive the step (only u is used).
     predicted: PairState,
     /// `advance`'s working copy of the state (its vectors kept between calls).
@@ -257,7 +268,17 @@ fn empty_state() -> PairState {
     PairState {
         time: 0.0,
         folds: [empty(), empty()],
+        flows: Vec::new(),
     }
+}
+
+/// How the flow of a geometry treats the air (`VocalFoldPair::flow_of`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Air {
+    /// Quasi-steady, or with `glottal_inertance` the state's flows as they are.
+    AsIs,
+    /// With `glottal_inertance`: a step of Δt [s] from the state's flows.
+    Step(f64),
 }
 
 /// Reads the profile named by the parameter, relative paths from `base`.
@@ -414,6 +435,7 @@ impl VocalFoldPair {
             widths,
             shapes,
             slice_gap,
+            damping: p.contact_damping,
         };
         let forces = [0, 1].map(|i| vec![0.0; folds[i].n_coordinates()]);
         let mid = slices.middle();
@@ -458,7 +480,15 @@ impl VocalFoldPair {
             }),
             predicted: empty_state(),
             working: empty_state(),
+            inertance: p.glottal_inertance,
+            next_flows: Vec::new(),
+            contact_start: [vec![0.0; n], vec![0.0; n]],
         })
+    }
+
+    /// Whether the slices' flows are states (`glottal_inertance`).
+    pub fn has_glottal_inertance(&self) -> bool {
+        self.inertance
     }
 
     /// Whether both folds share one set of matrices (a symmetric pair).
@@ -495,14 +525,29 @@ impl VocalFoldPair {
     }
 
     /// The flow for the geometry of `s` and the given inputs (channels of every slice).
+    /// With `glottal_inertance` the slices carry the state's flows (a slice closed
+    /// in this geometry none).
     pub fn flow(&mut self, s: &PairState, inputs: &Inputs) -> &GlottalFlow {
         let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
-        self.flow_of(s, inputs, mirrored)
+        self.flow_of(s, inputs, mirrored, Air::AsIs)
     }
 
     /// `flow`, told whether the folds of `s` are mirrored (`mirrored`), which its
-    /// caller has found already.
-    fn flow_of(&mut self, s: &PairState, inputs: &Inputs, mirrored: bool) -> &GlottalFlow {
+    /// caller has found already, and how to treat the air (`air`).
+    fn flow_of(
+        &mut self,
+        s: &PairState,
+        inputs: &Inputs,
+        mirrored: bool,
+        air: Air,
+    ) -> &GlottalFlow {
+        let inertia = self.inertance.then(|| SliceInertia {
+            q: &s.flows,
+            dt: match air {
+                Air::AsIs => None,
+                Air::Step(dt) => Some(dt),
+            },
+        });
         // A mirrored right fold (u the left's to the bit) takes the left's.
         for side in [LEFT, RIGHT] {
             medial_of(
@@ -549,6 +594,7 @@ impl VocalFoldPair {
                 inputs.wave_sub_in,
                 inputs.wave_supra_in,
                 CLOSED_GAP,
+                inertia,
                 &mut self.glottal,
             ),
             None => (inputs.p_sub, inputs.p_supra),
@@ -560,17 +606,19 @@ impl VocalFoldPair {
             p_sub,
             p_supra,
             CLOSED_GAP,
+            inertia,
             &mut self.glottal,
         );
         &self.glottal
     }
 
-    /// Fills `self.forces` from the flow and the fibre-stress growth at the state `s`.
-    fn compute_forces(&mut self, s: &PairState, inputs: &Inputs) {
+    /// Fills `self.forces` from the flow and the fibre-stress growth at the state `s`
+    /// (the air as `air` says).
+    fn compute_forces(&mut self, s: &PairState, inputs: &Inputs, air: Air) {
         // A symmetric pair in mirror-symmetric motion: the right fold's load is the left's.
         let mirrored = self.mirrored(&s.folds[LEFT].u, &s.folds[RIGHT].u);
         // `flow` leaves the medial surfaces of `s` in `self.surfaces`.
-        self.flow_of(s, inputs, mirrored);
+        self.flow_of(s, inputs, mirrored, air);
         let smooth = self.smooth_separation;
         for side in if mirrored {
             &[LEFT][..]
@@ -621,7 +669,7 @@ impl VocalFoldPair {
 
     /// The nodal forces of both folds (flow and fibre-stress growth) at the state `s`.
     pub fn forces_at(&mut self, s: &PairState, inputs: &Inputs) -> &[Vec<f64>; 2] {
-        self.compute_forces(s, inputs);
+        self.compute_forces(s, inputs, Air::AsIs);
         &self.forces
     }
 
@@ -656,12 +704,36 @@ impl VocalFoldPair {
     }
 
     /// The contact force of every medial node pair at the state `s`, from the gaps
-    /// as they are (explicit; Model Exchange, where the host integrates) [N].
+    /// (and with damping their rates) as they are (explicit; Model Exchange, where
+    /// the host integrates) [N].
     pub fn contact_forces_at(&mut self, s: &PairState) -> Vec<f64> {
+        if self.contact.damping > 0.0 {
+            self.contact_rates(s);
+            let [delta, rate] = &self.contact_start;
+            return (0..self.contact.n())
+                .map(|k| self.contact.damped_force(k, delta[k], rate[k], 0.0).0)
+                .collect();
+        }
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
         (0..self.contact.n())
             .map(|k| self.contact.force(k, self.delta[k]).0)
             .collect()
+    }
+
+    /// Δ and Δ̇ of the contact coordinates of `s` into `contact_start` (the rates
+    /// from each fold's velocities; contact damping).
+    fn contact_rates(&mut self, s: &PairState) {
+        for (slot, which) in [(0, 0), (1, 1)] {
+            for side in [LEFT, RIGHT] {
+                let st = &s.folds[side];
+                let x = if which == 0 { &st.u } else { &st.v };
+                self.folds[side].contact_coordinates(x, &mut self.coords[side]);
+            }
+            let [a, b] = &self.coords;
+            for ((o, x), y) in self.contact_start[slot].iter_mut().zip(a).zip(b) {
+                *o = x + y;
+            }
+        }
     }
 
     /// Keeps `summed_flexibility` = G_L + G_R of the responses `r` for `dt`
@@ -700,9 +772,17 @@ impl VocalFoldPair {
             v: vec![0.0; n],
             a: vec![0.0; n],
         };
+        // The air starts at rest (with `glottal_inertance`; the quasi-steady
+        // flow follows the geometry at once).
+        let flows = if self.inertance {
+            vec![0.0; self.slices.len()]
+        } else {
+            Vec::new()
+        };
         let mut s = PairState {
             time: t0,
             folds: [zero(n[0]), zero(n[1])],
+            flows,
         };
         let mut contact = vec![0.0; self.contact.n()];
         if (0..self.contact.n()).any(|k| self.contact.rest_gap[k] < 0.0) {
@@ -714,7 +794,7 @@ impl VocalFoldPair {
                 r[side].apply(&contact, &mut s.folds[side].u);
             }
         }
-        self.compute_forces(&s, inputs);
+        self.compute_forces(&s, inputs, Air::AsIs);
         for side in [LEFT, RIGHT] {
             let mut f = self.forces[side].clone();
             self.folds[side].add_contact_forces(&contact, &mut f);
@@ -825,9 +905,17 @@ impl VocalFoldPair {
                     .map(|((u, v), a)| u + dt * v + 0.5 * dt * dt * a),
             );
         }
+        predicted.flows.clone_from(&s.flows);
         let predicted = std::mem::replace(&mut self.predicted, empty_state());
-        self.compute_forces(&predicted, inputs);
+        self.compute_forces(&predicted, inputs, Air::Step(dt));
         self.predicted = predicted;
+        // The air's flows at t + Δt: those the step's loads were made with (kept
+        // until the step succeeds: a failed one leaves `s` as it was, to retry).
+        if self.inertance {
+            self.next_flows.clear();
+            self.next_flows
+                .extend(self.glottal.slices.iter().map(|sol| sol.q));
+        }
         let [left, right] = &s.folds;
         let dt_used = if self.shared {
             let forces: [&[f64]; 2] = [&self.forces[LEFT], &self.forces[RIGHT]];
@@ -854,14 +942,23 @@ impl VocalFoldPair {
             self.settle_large_strain(starts, s.time, dt_used)?;
         }
         // Contact at t + Δt: Δ = Δ* + (G_L + G_R) F.
+        let damped = self.contact.damping > 0.0;
+        if damped {
+            self.contact_rates(s);
+        }
         self.gaps_of_predicted();
         if self.contact.touching(&self.delta) {
             let r = self.responses(Some(dt_used))?;
             self.sum_flexibility(dt_used, &r);
             let solve = |pair: &Self, delta_star: &[f64]| {
                 let g = &pair.summed_flexibility.as_ref().expect("summed").1;
+                let rate = damped.then(|| ContactRate {
+                    delta: &pair.contact_start[0],
+                    rate: &pair.contact_start[1],
+                    two_over_dt: 2.0 / dt_used,
+                });
                 pair.contact
-                    .solve(delta_star, g)
+                    .solve_damped(delta_star, g, rate)
                     .map(|(f, _)| f)
                     .map_err(|e| ModelError::Numerical(format!("at t = {:.6} s: {e}", s.time)))
             };
@@ -912,6 +1009,9 @@ impl VocalFoldPair {
         } else {
             self.folds[LEFT].finish_many(&mut [left], dt_used);
             self.folds[RIGHT].finish_many(&mut [right], dt_used);
+        }
+        if self.inertance {
+            std::mem::swap(&mut s.flows, &mut self.next_flows);
         }
         Ok(())
     }
@@ -1008,6 +1108,19 @@ impl VocalFoldPair {
                 }
             }
         }
+        let slices = if self.inertance { self.slices.len() } else { 0 };
+        if s.flows.len() != slices {
+            return Err(ModelError::Parameter(format!(
+                "the state has {} slice flows; this model has {slices} (glottal_inertance = {})",
+                s.flows.len(),
+                self.inertance
+            )));
+        }
+        if !s.flows.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::Parameter(
+                "the state's slice flows are not finite".into(),
+            ));
+        }
         Ok(())
     }
 
@@ -1041,7 +1154,19 @@ impl VocalFoldPair {
 
     pub fn outputs(&mut self, s: &PairState, inputs: &Inputs) -> Outputs {
         self.flow(s, inputs);
+        let contact_force = if self.contact.damping > 0.0 {
+            self.contact_rates(s);
+            let [delta, rate] = &self.contact_start;
+            self.contact.total_damped_force(delta, rate)
+        } else {
+            0.0
+        };
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
+        let contact_force = if self.contact.damping > 0.0 {
+            contact_force
+        } else {
+            self.contact.total_force(&self.delta)
+        };
         let sol = &self.glottal;
         let (mid_pairs, mid, j) = self.mid_contact.clone();
         let n_contact = mid_pairs
@@ -1056,7 +1181,7 @@ impl VocalFoldPair {
             probe: [LEFT, RIGHT].map(|side| self.folds[side].probe(self.medial[side].last())),
             n_contact: 2 * n_contact as i32,
             closed: sol.closed,
-            contact_force: self.contact.total_force(&self.delta),
+            contact_force,
             closed_fraction: sol.closed_fraction,
             wave_sub_out: match &self.ports {
                 Some(z) => inputs.wave_sub_in - z.z_sub * sol.q,

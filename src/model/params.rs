@@ -54,10 +54,14 @@ pub struct Parameters {
     /// The medial segment that separation crosses loaded by the part upstream of it
     /// and P_down (continuous), instead of its midpoint pressure.
     pub smooth_separation: bool,
+    /// The glottal air's inertia (unsteady Bernoulli flow in each slice).
+    pub glottal_inertance: bool,
     /// Exponential stiffening constant b of the coronal-plane law [-].
     pub strain_stiffening: f64,
     /// Contact penalty per unit area [Pa/m].
     pub contact_stiffness: f64,
+    /// Hunt–Crossley damping of contact ξ [s/m].
+    pub contact_damping: f64,
     /// Prephonatory gap at closest approach [m] (negative: pressed together).
     pub rest_gap: f64,
     /// Coronal slices along z for flow and contact.
@@ -187,8 +191,10 @@ impl Default for Parameters {
             dynamic_tension: false,
             large_deformation: false,
             smooth_separation: false,
+            glottal_inertance: false,
             strain_stiffening: 0.0,
             contact_stiffness: 0.0,
+            contact_damping: 0.0,
             rest_gap: 0.0,
             n_slices: 0,
             max_internal_steps: 0,
@@ -284,6 +290,7 @@ impl Parameters {
             vr::BODY_ACTIVATION => &mut self.activation,
             vr::ELONGATION => &mut self.elongation,
             vr::CONTACT_STIFFNESS => &mut self.contact_stiffness,
+            vr::CONTACT_DAMPING => &mut self.contact_damping,
             vr::REST_GAP => &mut self.rest_gap,
             vr::A_SUB => &mut self.a_sub,
             vr::A_SUPRA => &mut self.a_supra,
@@ -351,6 +358,7 @@ impl Parameters {
             vr::DYNAMIC_TENSION => self.dynamic_tension = value,
             vr::LARGE_DEFORMATION => self.large_deformation = value,
             vr::SMOOTH_SEPARATION => self.smooth_separation = value,
+            vr::GLOTTAL_INERTANCE => self.glottal_inertance = value,
             vr::WAVE_PORTS => self.wave_ports = value,
             vr::LEFT_POLYP => self.polyp_on[LEFT] = value,
             vr::RIGHT_POLYP => self.polyp_on[RIGHT] = value,
@@ -369,6 +377,7 @@ impl Parameters {
             vr::DYNAMIC_TENSION => Some(self.dynamic_tension),
             vr::LARGE_DEFORMATION => Some(self.large_deformation),
             vr::SMOOTH_SEPARATION => Some(self.smooth_separation),
+            vr::GLOTTAL_INERTANCE => Some(self.glottal_inertance),
             vr::WAVE_PORTS => Some(self.wave_ports),
             vr::LEFT_POLYP => Some(self.polyp_on[LEFT]),
             vr::RIGHT_POLYP => Some(self.polyp_on[RIGHT]),

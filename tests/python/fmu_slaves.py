@@ -38,9 +38,9 @@ def _initializing(unpacked, reals=None, strings=None, booleans=None, integers=No
     return s, vr
 
 
-def started(unpacked, reals=None, strings=None):
+def started(unpacked, reals=None, strings=None, booleans=None):
     """An instance through setup and initialization, with values set in initialization mode."""
-    s, vr = _initializing(unpacked, reals, strings)
+    s, vr = _initializing(unpacked, reals, strings, booleans)
     s.exitInitializationMode()
     return s, vr
 

@@ -8,7 +8,7 @@ plots, summary JSON). Usage:
                                          large-deformation|large-deformation-search|
                                          longitudinal-3d|fibre-modulus-3d|poisson|
                                          large-deformation-posture|low-mode-damping|
-                                         contact-stiffness|slices|slice-closure]
+                                         contact-stiffness|slices|slice-closure|air-and-collision]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 """
@@ -317,6 +317,26 @@ def contact_stiffness():
     return run_cases(cases, 'contact_stiffness')
 
 
+def air_and_collision():
+    """Two pieces of physics the quasi-steady, elastic-contact default leaves out, each
+    opt-in (README, Glottal air inertance; Contact damping): the glottal air's mass
+    (`glottal_inertance`) at 700-900 Pa and at Δt/2, Δt/4, and Hunt-Crossley contact
+    damping (`contact_damping` ξ, 0.3-30 s/m) at 800 Pa, ξ = 10 s/m at 700 Pa and Δt/2;
+    both together. About 2 minutes."""
+    dt = 1.0 / 44100
+    cases = [({'glottal_inertance': 'false'}, {}, 800.0)]
+    cases += [({'glottal_inertance': 'true'}, {'glottal_inertance': 'true'}, p)
+              for p in (700.0, 750.0, 800.0, 850.0, 900.0)]
+    cases += [({'glottal_inertance': 'true', 'dt': dt / f}, {'glottal_inertance': 'true', 'dt': dt / f}, 800.0)
+              for f in (2, 4)]
+    cases += [({'contact_damping': x}, {'contact_damping': x}, 800.0) for x in (0.3, 1.0, 3.0, 10.0, 30.0)]
+    cases += [({'contact_damping': 10.0}, {'contact_damping': 10.0}, 700.0),
+              ({'contact_damping': 10.0, 'dt': dt / 2}, {'contact_damping': 10.0, 'dt': dt / 2}, 800.0),
+              ({'contact_damping': 10.0, 'glottal_inertance': 'true'},
+               {'contact_damping': 10.0, 'glottal_inertance': 'true'}, 800.0)]
+    return run_cases(cases, 'air_and_collision')
+
+
 def slices():
     """The glottis's coronal slices (`n_slices`, default 16) halved and doubled at 800 Pa:
     is the flow and contact quadrature along the fold converged? About 20 s."""
@@ -408,14 +428,15 @@ def main():
              'large-deformation': large_deformation, 'large-deformation-search': large_deformation_search,
              'longitudinal-3d': longitudinal_3d, 'fibre-modulus-3d': fibre_modulus_3d, 'poisson': poisson,
              'large-deformation-posture': large_deformation_posture, 'low-mode-damping': low_mode_damping,
-             'contact-stiffness': contact_stiffness, 'slices': slices, 'slice-closure': slice_closure}
+             'contact-stiffness': contact_stiffness, 'slices': slices, 'slice-closure': slice_closure,
+             'air-and-collision': air_and_collision}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
                if k not in ('report', 'large-deformation', 'large-deformation-search',
                             'longitudinal-3d', 'fibre-modulus-3d', 'poisson',
                             'large-deformation-posture', 'low-mode-damping', 'contact-stiffness',
-                            'slices', 'slice-closure')}
+                            'slices', 'slice-closure', 'air-and-collision')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()

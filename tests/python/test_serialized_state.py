@@ -28,23 +28,34 @@ def run(s, vr, t, steps, h=1e-3):
     return rows
 
 
+def continued_in_a_fresh_instance(unpacked, a, vr, check):
+    """Steps `a` 30 ms, serializes its state, steps it 20 ms more (the reference);
+    restores the bytes into a fresh instance with default parameters, calls `check`
+    on it, steps it the same 20 ms. Returns both runs' outputs; frees both instances."""
+    run(a, vr, 0.0, 30)
+    blob = a.serializeFMUstate(a.getFMUstate())
+    reference = run(a, vr, 0.03, 20)
+    b, _ = fmu_slaves.started(unpacked)
+    state = b.deSerializeFMUstate(blob)
+    b.setFMUstate(state)
+    check(b)
+    again = run(b, vr, 0.03, 20)
+    b.freeFMUstate(state)
+    a.freeInstance()
+    b.freeInstance()
+    return reference, again
+
+
 def test_a_serialized_state_continues_bit_identically_in_a_fresh_instance(unpacked):
     # An asymmetric pair at phonation pressure, so the state is not a rest state.
     start = {'p_sub': 800.0, 'right.stiffness_factor': 1.2}
     a, vr = fmu_slaves.started(unpacked, reals=start)
-    run(a, vr, 0.0, 30)
-    blob = a.serializeFMUstate(a.getFMUstate())
-    reference = run(a, vr, 0.03, 20)
+    # The fresh instance takes the saved parameters too.
+    check = lambda b: b.getReal([vr['right.stiffness_factor'], vr['p_sub']]) == [1.2, 800.0] or pytest.fail(
+        'the saved parameters were not restored')
+    reference, again = continued_in_a_fresh_instance(unpacked, a, vr, check)
     assert max(abs(r[0]) for r in reference) > 1e-5, 'the folds should be moving'
-    # A fresh instance with default parameters takes the saved parameters too.
-    b, _ = fmu_slaves.started(unpacked)
-    state = b.deSerializeFMUstate(blob)
-    b.setFMUstate(state)
-    assert b.getReal([vr['right.stiffness_factor'], vr['p_sub']]) == [1.2, 800.0]
-    assert run(b, vr, 0.03, 20) == reference
-    b.freeFMUstate(state)
-    a.freeInstance()
-    b.freeInstance()
+    assert again == reference
 
 
 def test_serialized_bytes_are_a_function_of_the_state(unpacked):
