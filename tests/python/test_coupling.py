@@ -276,6 +276,59 @@ def test_coupled_i_and_u_sounds_have_the_tract_s_formants(coupled_large, request
     assert_sound_formants_are_the_tract_s(r, vowel)
 
 
+def coupled_large_with(vowel, **options):
+    """The large-strain pair coupled at 800 Pa for 1 s with more VocalFold options."""
+    return voice.couple(vowel, 800, 1.0, fold=dict(large_deformation=True, **options), keep_partial=True)
+
+
+def assert_ran_one_second_stably(r):
+    assert r['error'] is None, r['error']
+    assert_finite_and_stable(r)
+
+
+@pytest.fixture(scope='module')
+def coupled_i_inertial():
+    return coupled_large_with('i', glottal_inertance=True)
+
+
+def test_with_the_glottal_air_s_inertance_coupled_i_runs_stably_with_the_flow_s_f0(coupled_i_inertial):
+    # The glottis's own air mass (README, Glottal air inertance) steadies the coupled /i/
+    # source enough that its sound's F0 is the flow's: the miss above without it.
+    assert_ran_one_second_stably(coupled_i_inertial)
+    assert_sound_has_flow_f0(coupled_i_inertial)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='LPC puts the /i/ sound\'s F1 at 215-228 Hz against the tract\'s 185 Hz (16-23 %) with '
+                          'the inertance too: mostly the estimator\'s, at a formant of 1.6-2 F0 (README, Coupling)')
+def test_with_the_glottal_air_s_inertance_the_i_sound_has_the_tract_s_formants(coupled_i_inertial):
+    assert_sound_formants_are_the_tract_s(coupled_i_inertial, 'i')
+
+
+@pytest.fixture(scope='module')
+def coupled_a_damped():
+    return coupled_large_with('a', contact_damping=10.0)
+
+
+def test_with_contact_damping_coupled_a_with_large_deformation_runs_one_second_stably(coupled_a_damped):
+    # Without the damping the superior medial corner leaves the range at 0.08 s (above).
+    assert_ran_one_second_stably(coupled_a_damped)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='the damped coupled /a/ source alternates big and small pulses: the sound\'s '
+                          'autocorrelation F0 (104 Hz) is the subharmonic of the flow\'s (210 Hz) (README, Coupling)')
+def test_with_contact_damping_the_a_sound_has_the_flow_s_f0(coupled_a_damped):
+    assert_sound_has_flow_f0(coupled_a_damped)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='LPC of the damped coupled /a/ sound finds F1 within 10 % (848-861 against 785 Hz) but not '
+                          'F2 (2.78 kHz against 1,096 Hz) (README, Coupling)')
+def test_with_contact_damping_the_a_sound_has_the_tract_s_formants(coupled_a_damped):
+    assert_sound_formants_are_the_tract_s(coupled_a_damped, 'a')
+
+
 def test_speak_reports_a_run_the_model_stops_and_keeps_what_it_ran(tmp_path):
     """The linear pair leaves its range coupled at 800 Pa (above): speak.py says where
     it stopped, exits non-zero, and keeps the part it ran as CSV and WAV."""
