@@ -187,7 +187,7 @@ impl ContactLaw {
         self.solve_damped(delta_star, g, None)
     }
 
-    /// `solve` with the dashpot over a step (`rate`; None or `damping` = 0: undamped).
+    /// `solve` with the damping over a step (`rate`; None or `damping` = 0: undamped).
     pub fn solve_damped(
         &self,
         delta_star: &[f64],
