@@ -108,19 +108,10 @@ impl ContactLaw {
         }
     }
 
-    /// F_k(Δ) [N] and dF_k/dΔ [N/m] of node pair k.
+    /// F_k(Δ) [N] and dF_k/dΔ [N/m] of node pair k, the folds at rest relative to
+    /// each other (the elastic penalty alone: `damped_force` with Δ̇ = 0).
     pub fn force(&self, k: usize, delta: f64) -> (f64, f64) {
-        let a = self.tributary[k];
-        let (mut f, mut df) = (0.0, 0.0);
-        for (j, (&w, &s)) in self.widths.iter().zip(&self.shapes).enumerate() {
-            let overlap = -(self.slice_rest_gap(j, k) + s * delta);
-            if overlap > 0.0 {
-                f += w * s * overlap;
-                df -= w * s * s;
-            }
-        }
-        let c = self.stiffness * a;
-        (c * f, c * df)
+        self.damped_force(k, delta, 0.0, 0.0)
     }
 
     /// F_k [N] and dF_k/dΔ [N/m] of node pair k with the damping, at Δ and its
@@ -142,25 +133,13 @@ impl ContactLaw {
         (c * f, c * df)
     }
 
-    /// The physical contact force k_c Σ_k a_k Σ_j w_j overlap [N] at the gaps Δ.
-    pub fn total_force(&self, delta: &[f64]) -> f64 {
+    /// The physical contact force k_c Σ_k a_k Σ_j w_j overlap (1 + ξ δ̇) [N] at the
+    /// gaps Δ and, with damping, their rates Δ̇ (`rate`; None: at rest, the
+    /// elastic penalty).
+    pub fn total_force(&self, delta: &[f64], rate: Option<&[f64]>) -> f64 {
         let mut total = 0.0;
         for (k, &d) in delta.iter().enumerate() {
-            for (j, (w, s)) in self.widths.iter().zip(&self.shapes).enumerate() {
-                total += self.tributary[k] * w * (-(self.slice_rest_gap(j, k) + s * d)).max(0.0);
-            }
-        }
-        self.stiffness * total
-    }
-
-    /// `total_force` with the damping at the rates Δ̇ [N] (the undamped one when
-    /// `damping` = 0).
-    pub fn total_damped_force(&self, delta: &[f64], rate: &[f64]) -> f64 {
-        if self.damping <= 0.0 {
-            return self.total_force(delta);
-        }
-        let mut total = 0.0;
-        for (k, (&d, &r)) in delta.iter().zip(rate).enumerate() {
+            let r = rate.map_or(0.0, |r| r[k]);
             for (j, (w, s)) in self.widths.iter().zip(&self.shapes).enumerate() {
                 let overlap = -(self.slice_rest_gap(j, k) + s * d);
                 let factor = 1.0 - self.damping * s * r;
@@ -329,7 +308,7 @@ mod tests {
         let expected = 2e8 * 3e-4 * (0.004 * 1e-5 + 0.003 * 4e-5);
         assert!((f - expected).abs() < 1e-12 * expected);
         assert!((df + 2e8 * 3e-4 * (0.004 + 0.003)).abs() < 1e-6);
-        assert!((l.total_force(&[-5e-5]) - expected).abs() < 1e-12 * expected);
+        assert!((l.total_force(&[-5e-5], None) - expected).abs() < 1e-12 * expected);
         // Lifted past the overlap: that slice carries nothing.
         l.slice_gap[0] = 5e-5;
         let (f, _) = l.force(0, -5e-5);

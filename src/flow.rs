@@ -142,6 +142,12 @@ impl FlowSolution {
         (i, self.h[i] + t * (self.h[i + 1] - self.h[i]))
     }
 
+    /// The direction the channel was solved in: +1 toward +x, −1 reversed (that of
+    /// the pressure difference, or with the air's inertia that of its flow).
+    pub fn direction(&self) -> f64 {
+        self.dir
+    }
+
     /// Static pressure [Pa] at x on the medial surface.
     pub fn pressure_at(&self, x: f64) -> f64 {
         self.pressure_near(x, &mut 0)

@@ -219,37 +219,35 @@ fn port_flow_inertial(
     scratch
         .slices
         .resize_with(channels.len(), FlowSolution::default);
-    // Each slice's law in its own direction: σ_j that of its column, or of the drive at rest.
-    let rest_dir = if drive >= 0.0 { 1.0 } else { -1.0 };
-    let mut laws = Vec::with_capacity(channels.len());
+    // Each slice's law in its own direction σ_j (`FlowSolution::direction`): that of its
+    // column, or of the drive where the air is at rest.
+    let (up, down) = if drive >= 0.0 { (1.0, 0.0) } else { (0.0, 1.0) };
     for (j, (ch, sol)) in channels.iter().zip(scratch.slices.iter_mut()).enumerate() {
         let p = FlowParams {
             length: slices.width[j],
             ..*params
         };
-        let q_prev = q_prev[j];
-        let dir: f64 = if q_prev != 0.0 {
-            q_prev.signum()
-        } else {
-            rest_dir
+        let step = Inertia::Step {
+            q_prev: q_prev[j],
+            dt,
         };
-        let step = Inertia::Step { q_prev, dt };
-        let (up, down) = (dir.max(0.0), (-dir).max(0.0));
         solve_flow_with(&p, &ch.xs, &ch.hs, up, down, h_closed, Some(step), sol);
-        if sol.k.is_finite() {
-            let c = sol.i_sep / dt;
-            laws.push((dir, sol.k, sol.r_v + c, c * (dir * q_prev).max(0.0)));
-        }
     }
+    let laws = &scratch.slices;
     let q_of = |dp: f64| -> (f64, f64) {
-        laws.iter().fold((0.0, 0.0), |(q, dq), &(dir, k, r, push)| {
-            let rhs = dir * dp + push;
-            if rhs <= 0.0 {
-                return (q, dq);
-            }
-            let root = (r * r + 4.0 * k * rhs).sqrt();
-            (q + dir * crate::flow::flow_for(k, r, rhs), dq + 1.0 / root)
-        })
+        laws.iter()
+            .zip(q_prev)
+            .filter(|(sol, _)| sol.k.is_finite())
+            .fold((0.0, 0.0), |(q, dq), (sol, &q_prev)| {
+                let (dir, k, c) = (sol.direction(), sol.k, sol.i_sep / dt);
+                let (r, push) = (sol.r_v + c, c * (dir * q_prev).max(0.0));
+                let rhs = dir * dp + push;
+                if rhs <= 0.0 {
+                    return (q, dq);
+                }
+                let root = (r * r + 4.0 * k * rhs).sqrt();
+                (q + dir * crate::flow::flow_for(k, r, rhs), dq + 1.0 / root)
+            })
     };
     let g = |dp: f64| dp + z * q_of(dp).0 - drive;
     // A bracket [lo, hi] with g(lo) ≤ 0 ≤ g(hi), widened from the drive.

@@ -226,8 +226,10 @@ pub struct VocalFoldPair {
     inertance: bool,
     /// The slices' flows at the end of the step being taken (committed when it succeeds).
     next_flows: Vec<f64>,
-    /// Contact damping: Δ and Δ̇ of the contact coordinates at the step's start.
-    contact_start: [Vec<f64>; 2],
+    /// Contact damping: Δ and Δ̇ of the contact coordinates at the step's start
+    /// (Δ̇ also of the state the outputs or Model Exchange ask for).
+    delta_start: Vec<f64>,
+    rate_start: Vec<f64>,
     /// The geometry predicted at t + Δt whose loads drive the step (only u is used).
     predicted: PairState,
     /// `advance`'s working copy of the state (its vectors kept between calls).
@@ -482,7 +484,8 @@ impl VocalFoldPair {
             working: empty_state(),
             inertance: p.glottal_inertance,
             next_flows: Vec::new(),
-            contact_start: [vec![0.0; n], vec![0.0; n]],
+            delta_start: vec![0.0; n],
+            rate_start: vec![0.0; n],
         })
     }
 
@@ -707,33 +710,29 @@ impl VocalFoldPair {
     /// (and with damping their rates) as they are (explicit; Model Exchange, where
     /// the host integrates) [N].
     pub fn contact_forces_at(&mut self, s: &PairState) -> Vec<f64> {
-        if self.contact.damping > 0.0 {
-            self.contact_rates(s);
-            let [delta, rate] = &self.contact_start;
-            return (0..self.contact.n())
-                .map(|k| self.contact.damped_force(k, delta[k], rate[k], 0.0).0)
-                .collect();
-        }
+        let damped = self.contact_rates(s);
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
         (0..self.contact.n())
-            .map(|k| self.contact.force(k, self.delta[k]).0)
+            .map(|k| {
+                let rate = if damped { self.rate_start[k] } else { 0.0 };
+                self.contact.damped_force(k, self.delta[k], rate, 0.0).0
+            })
             .collect()
     }
 
-    /// Δ and Δ̇ of the contact coordinates of `s` into `contact_start` (the rates
-    /// from each fold's velocities; contact damping).
-    fn contact_rates(&mut self, s: &PairState) {
-        for (slot, which) in [(0, 0), (1, 1)] {
-            for side in [LEFT, RIGHT] {
-                let st = &s.folds[side];
-                let x = if which == 0 { &st.u } else { &st.v };
-                self.folds[side].contact_coordinates(x, &mut self.coords[side]);
-            }
-            let [a, b] = &self.coords;
-            for ((o, x), y) in self.contact_start[slot].iter_mut().zip(a).zip(b) {
-                *o = x + y;
-            }
+    /// With contact damping, Δ̇ = v̇_L + v̇_R of the contact coordinates of `s`'s
+    /// velocities into `rate_start`; whether it did (false without damping). Uses
+    /// `delta` as scratch: the caller makes its Δ after.
+    fn contact_rates(&mut self, s: &PairState) -> bool {
+        if self.contact.damping <= 0.0 {
+            return false;
         }
+        for side in [LEFT, RIGHT] {
+            self.folds[side].contact_coordinates(&s.folds[side].v, &mut self.coords[side]);
+        }
+        self.sum_coordinates();
+        self.rate_start.copy_from_slice(&self.delta);
+        true
     }
 
     /// Keeps `summed_flexibility` = G_L + G_R of the responses `r` for `dt`
@@ -942,9 +941,10 @@ impl VocalFoldPair {
             self.settle_large_strain(starts, s.time, dt_used)?;
         }
         // Contact at t + Δt: Δ = Δ* + (G_L + G_R) F.
-        let damped = self.contact.damping > 0.0;
+        let damped = self.contact_rates(s);
         if damped {
-            self.contact_rates(s);
+            self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
+            self.delta_start.copy_from_slice(&self.delta);
         }
         self.gaps_of_predicted();
         if self.contact.touching(&self.delta) {
@@ -953,8 +953,8 @@ impl VocalFoldPair {
             let solve = |pair: &Self, delta_star: &[f64]| {
                 let g = &pair.summed_flexibility.as_ref().expect("summed").1;
                 let rate = damped.then(|| ContactRate {
-                    delta: &pair.contact_start[0],
-                    rate: &pair.contact_start[1],
+                    delta: &pair.delta_start,
+                    rate: &pair.rate_start,
                     two_over_dt: 2.0 / dt_used,
                 });
                 pair.contact
@@ -1154,19 +1154,11 @@ impl VocalFoldPair {
 
     pub fn outputs(&mut self, s: &PairState, inputs: &Inputs) -> Outputs {
         self.flow(s, inputs);
-        let contact_force = if self.contact.damping > 0.0 {
-            self.contact_rates(s);
-            let [delta, rate] = &self.contact_start;
-            self.contact.total_damped_force(delta, rate)
-        } else {
-            0.0
-        };
+        let damped = self.contact_rates(s);
         self.gap_coordinates([&s.folds[LEFT].u, &s.folds[RIGHT].u]);
-        let contact_force = if self.contact.damping > 0.0 {
-            contact_force
-        } else {
-            self.contact.total_force(&self.delta)
-        };
+        let contact_force = self
+            .contact
+            .total_force(&self.delta, damped.then_some(&self.rate_start[..]));
         let sol = &self.glottal;
         let (mid_pairs, mid, j) = self.mid_contact.clone();
         let n_contact = mid_pairs
