@@ -132,6 +132,13 @@ impl InPlaneLargeStrain {
         h
     }
 
+    /// The largest entry of any element's in-plane displacement gradient at u.
+    fn largest_gradient(&self, u: &[f64]) -> f64 {
+        self.elements.iter().fold(0.0f64, |m, e| {
+            Self::gradient(e, u).iter().fold(m, |m, h| m.max(h.abs()))
+        })
+    }
+
     /// ΔΠ(u) [J], the energy the correction derives from (for tests and checks).
     pub fn energy(&self, u: &[f64]) -> Result<f64, Inverted> {
         let mut sum = 0.0;
@@ -203,6 +210,14 @@ pub trait StepOperator {
 pub const ACCEPT: f64 = 0.05;
 /// Newton's tolerance on the residual, relative to the force.
 const TOLERANCE: f64 = 1e-6;
+/// Below this largest in-plane displacement gradient the correction is not
+/// solved for: it is third order in the energy, so at most about this fraction
+/// of the linear stress, and the force cannot be resolved to `TOLERANCE` of
+/// itself there (the law's stress at I + H carries roundoff of about ε E, so f's
+/// relative error is ε / |H|²: 2e-8 at 1e-4, but 1e-2 at a fold barely moved,
+/// where Newton stalled: a coupled run whose lungs' pressure rises from zero,
+/// |u| 5e-14 m in its third step).
+const RESOLVED_STRAIN: f64 = 1e-4;
 const MAX_NEWTON: usize = 30;
 const MAX_CG: usize = 80;
 
@@ -297,6 +312,9 @@ impl InPlaneLargeStrain {
         );
         let mut stats = SettleStats::default();
         let mut g = vec![0.0; n];
+        if self.largest_gradient(u) < RESOLVED_STRAIN {
+            return Ok((stats, false));
+        }
         if self.force(u, f).is_ok() {
             for i in 0..n {
                 g[i] = f[i] - f_star[i];
@@ -566,6 +584,28 @@ mod tests {
             .unwrap();
         let (g, f) = residual(&ls, d, &u, &u0);
         assert!(stats.newton >= 1 && g <= 1e-5 * f, "{stats:?}: {g} of {f}");
+    }
+
+    #[test]
+    fn settle_accepts_a_fold_barely_moved_as_its_first_solution() {
+        // 1e-13 m at the medial surface (a coupled run's third step at 44.1 kHz
+        // while the lungs' pressure rises from zero): the correction is far below
+        // the linear stress, and below its own roundoff (in that coupled run
+        // Newton stalled at 7e-3 of the force: test_large_deformation.py); the
+        // first solution stands.
+        let (ls, n, u0) = section_with_field(3.0, 1e-13);
+        let mut u = u0.clone();
+        let stats = ls
+            .settle(&mut Diagonal(6e4), &mut u, &vec![0.0; n], &mut vec![0.0; n])
+            .unwrap();
+        assert_eq!((stats.newton, &u), (0, &u0));
+        // At 1e-4 of the fold depth the correction is solved for as before.
+        let (ls, n, u0) = section_with_field(3.0, 1e-6);
+        let mut u = u0.clone();
+        let stats = ls
+            .settle(&mut Diagonal(6e4), &mut u, &vec![0.0; n], &mut vec![0.0; n])
+            .unwrap();
+        assert!(stats.newton >= 1, "{stats:?}");
     }
 
     #[test]

@@ -13,6 +13,13 @@ plots, summary JSON). Usage:
                                          cover-shear-search]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
+
+`--base NAME=VALUE` (repeatable) sets a parameter in every case (a case's own
+settings win), so the study surveys a candidate default without editing
+modelDescription.xml; `--out-dir` writes it elsewhere than results/source, e.g.
+
+    python tests/python/source_study.py all --base cover.E_p=2041 --base cover.G_z=10000 \
+        --base rest_gap=0 --base face_pressures=true --out-dir results/source_set_b
 """
 import argparse
 import concurrent.futures as cf
@@ -33,6 +40,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 # VOCALFOLD_EXE: another build (a copy, so that long studies survive a rebuild).
 EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'vocalfold'))
 OUT = os.path.join(ROOT, 'results', 'source')
+# Parameters set in every case (--base): a candidate default surveyed as the default is.
+BASE = {}
 
 # One sweep per calibrated default: parameter and its values (the default among them).
 SENSITIVITY = {
@@ -57,9 +66,10 @@ PRESSURES = [100, 200, 300, 400, 500, 600, 800, 1000, 1200, 1400, 1600, 1800, 20
 FACTORS = [0.5, 0.7, 0.85, 1.0, 1.25, 1.5, 2.0]
 
 
-def simulate(settings, p_sub=800.0, stop=0.5, window=0.3, tag='case', out_dir=OUT):
+def simulate(settings, p_sub=800.0, stop=0.5, window=0.3, tag='case', out_dir=None):
     """Runs the CLI, returns the source metrics of the last `window` seconds (or the error)."""
-    path = os.path.join(out_dir, 'runs', tag + '.csv')
+    settings = {**BASE, **settings}
+    path = os.path.join(out_dir or OUT, 'runs', tag + '.csv')
     os.makedirs(os.path.dirname(path), exist_ok=True)
     args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--p-sub', str(p_sub), '--out', path]
     for k, v in settings.items():
@@ -369,7 +379,7 @@ def slice_closure():
         sl = os.path.join(OUT, 'runs', f'slice_closure_{tag}_slices.csv')
         os.makedirs(os.path.dirname(out), exist_ok=True)
         args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--out', out, '--slices-out', sl]
-        for k, v in settings.items():
+        for k, v in {**BASE, **settings}.items():
             args += ['--set', f'{k}={v}']
         subprocess.run(args, check=True)
         d = np.genfromtxt(out, delimiter=',', names=True, deletechars='')
@@ -593,7 +603,18 @@ def cover_shear_search(count=120, seed=28):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
+    ap.add_argument('--base', action='append', default=[], metavar='NAME=VALUE',
+                    help='a parameter set in every case (repeatable)')
+    ap.add_argument('--out-dir', help='where the CSVs, plots and report go (default results/source)')
     a = ap.parse_args()
+    global OUT
+    if a.out_dir:
+        OUT = os.path.abspath(a.out_dir)
+    for item in a.base:
+        name, sep, value = item.partition('=')
+        if not sep or not name:
+            ap.error(f'--base {item!r}: expected NAME=VALUE')
+        BASE[name] = value
     os.makedirs(OUT, exist_ok=True)
     parts = {'sensitivity': sensitivity, 'posture': posture, 'pressure': pressure,
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,
@@ -615,7 +636,7 @@ def main():
     if a.what == 'report':
         report()
         return
-    summary = {}
+    summary = {'base': dict(BASE)}
     for name, fn in chosen.items():
         print(f'{name}:', flush=True)
         summary[name] = fn()
@@ -633,7 +654,7 @@ def fmt(row, key, digits=0):
 
 def report():
     """results/source/report.md: the tables README quotes, from the CSVs of the sweeps."""
-    lines = []
+    lines = [f"Every case with {', '.join(f'{k} = {v}' for k, v in BASE.items())} (--base).\n"] if BASE else []
 
     def table(name, label_keys):
         path = os.path.join(OUT, f'{name}.csv')

@@ -68,3 +68,17 @@ def test_the_large_strain_pair_speaks_at_800_pa_where_the_linear_one_blows_up(lu
     # It phonates (the flow swings) and closes (zero-flow samples in the late part).
     assert np.ptp(large['Q'][late]) > 1e-4
     assert np.mean(large['closed'][late]) > 0.0
+
+
+@pytest.mark.parametrize('rest_gap', [0.0, 1e-5])
+def test_a_coupled_large_strain_fold_apart_at_rest_starts_from_zero_pressure(rest_gap):
+    """Folds that do not touch at rest carry no contact force, so while the lungs'
+    pressure rises from zero the fold barely moves (|u| of order 1e-13 m in the
+    first steps): the large-strain correction is then below its own roundoff, and
+    Newton stalled on it (fmi2Discard at t = 50-70 µs) until such a step kept its
+    first solution (large_strain.rs, RESOLVED_STRAIN)."""
+    import voice
+    r = voice.couple('u', 800.0, 0.005, fold={'large_deformation': True, 'rest_gap': rest_gap},
+                     keep_partial=True)
+    assert r['error'] is None, r['error']
+    assert np.all(np.isfinite(r['Q'])) and r['Q'][-1] > 0
