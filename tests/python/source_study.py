@@ -10,7 +10,7 @@ plots, summary JSON). Usage:
                                          large-deformation-posture|low-mode-damping|
                                          contact-stiffness|slices|slice-closure|air-and-collision|
                                          face-pressures|cover-shear-3d|
-                                         cover-shear-search]
+                                         cover-shear-search|published-cover-onset]
 
 Each case runs `--stop-time` seconds (default 0.5) and is measured over its last 0.3 s.
 
@@ -600,6 +600,43 @@ def cover_shear_search(count=120, seed=28):
     return rows
 
 
+def published_cover_onset(count=90, seed=29, p_max=1200.0):
+    """The linear onset (`vocalfold onset --find-onset`, Craig-Bampton 160 modes) of
+    random sets with PARAMETERS.md's cover (E_p 2.041 kPa, G_z 10 kPa) and the faces
+    loaded: log-uniform ligament / body E_p 0.85-4 / 2-10 kPa, ligament / body G_z 3-40 /
+    4-40 kPa; uniform elongation -0.15...0.1, rest gap -0.05...+0.05 mm, fold length
+    1.3-1.8 cm, rayleigh_beta 2-4e-5 s; seed 29. Which root leads: does any set go
+    unstable first on a low mode (below 160 Hz), where a cycle would start from its own
+    onset rather than be carried by collision? About 10 minutes on two cores."""
+    import random
+    from onset_scan import find_onset
+    rng = random.Random(seed)
+
+    def log_uniform(a, b):
+        return math.exp(rng.uniform(math.log(a), math.log(b)))
+
+    sets = []
+    for _ in range(count):
+        sets.append({**BASE, 'cover.E_p': 2041, 'cover.G_z': 10000, 'face_pressures': 'true',
+                     'ligament.E_p': round(log_uniform(850, 4000)), 'body.E_p': round(log_uniform(2000, 10000)),
+                     'ligament.G_z': round(log_uniform(3000, 40000)), 'body.G_z': round(log_uniform(4000, 40000)),
+                     'elongation': round(rng.uniform(-0.15, 0.1), 3), 'rest_gap': round(rng.uniform(-5e-5, 5e-5), 7),
+                     'fold_length': round(rng.uniform(0.013, 0.018), 4),
+                     'rayleigh_beta': float(f'{rng.uniform(2e-5, 4e-5):.3g}')})
+    rows = []
+    with cf.ThreadPoolExecutor(2) as ex:
+        for i, (p, f, note) in enumerate(ex.map(lambda st: find_onset(st, p_max, 160), sets)):
+            rows.append(dict(set=i, **sets[i], onset_pa=p, frequency_hz=f, note=note))
+            print(f'  [{i + 1}/{count}] onset', f'{p:.0f} Pa at {f:.1f} Hz' if p != '' else note, flush=True)
+    write_rows(rows, 'published_cover_onset')
+    found = [r for r in rows if r['onset_pa'] != '']
+    freqs = sorted(float(r['frequency_hz']) for r in found)
+    summary = {'sets': count, 'with_onset': len(found), 'below_160_Hz': sum(f < 160 for f in freqs),
+               'frequency_min_median_max_Hz': [freqs[0], freqs[len(freqs) // 2], freqs[-1]] if freqs else []}
+    print(summary)
+    return summary
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
@@ -623,7 +660,8 @@ def main():
              'large-deformation-posture': large_deformation_posture, 'low-mode-damping': low_mode_damping,
              'contact-stiffness': contact_stiffness, 'slices': slices, 'slice-closure': slice_closure,
              'air-and-collision': air_and_collision, 'face-pressures': face_pressures,
-             'cover-shear-3d': cover_shear_3d, 'cover-shear-search': cover_shear_search}
+             'cover-shear-3d': cover_shear_3d, 'cover-shear-search': cover_shear_search,
+             'published-cover-onset': published_cover_onset}
     # `all` is the calibration of the default (linear) fold; the large-strain
     # comparison (about 6 minutes more) runs by name.
     chosen = ({k: v for k, v in parts.items()
@@ -631,7 +669,7 @@ def main():
                             'longitudinal-3d', 'fibre-modulus-3d', 'poisson',
                             'large-deformation-posture', 'low-mode-damping', 'contact-stiffness',
                             'slices', 'slice-closure', 'air-and-collision', 'face-pressures',
-                            'cover-shear-3d', 'cover-shear-search')}
+                            'cover-shear-3d', 'cover-shear-search', 'published-cover-onset')}
               if a.what == 'all' else {a.what: parts[a.what]})
     if a.what == 'report':
         report()
