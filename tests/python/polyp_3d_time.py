@@ -1,21 +1,23 @@
 """Issue 10: a polyp on the left fold in time, the 3D fold against the 2D section.
 
 Runs the healthy pair and the pair with a polyp on the left fold (B = C = 1 mm, the
-2D section's one that phonates: README, The polyp) at 800 Pa, each as the 2D section
+2D section's one that phonates: README, The polyp) at 700-1000 Pa, each as the 2D section
 (full order) and as the 3D fold (reduced, 400 modes, the fold-air interface every
 0.45 mm so that the polyp's refined z-levels do not multiply the medial points in x),
 and compares F0, flows, MFDR and where along the fold the glottis closes:
 
-    .venv/bin/python tests/python/polyp_3d_time.py [--stop 0.25] [--window 0.1]
+    .venv/bin/python tests/python/polyp_3d_time.py [--stop 0.25] [--window 0.1] [--pressures P ...]
 
 The 3D polyp case is the slow one: its two reduced bases (93,930 DOFs, 0.43 and 0.47 GB)
 took 11 minutes to build on this project's 2-core machine with another job running, and
 are kept in results/polyp-3d-time/cache for the next run; with them the 0.25 s run takes
-about 2.5 minutes (the healthy 3D pair about 1.5 minutes, the 2D cases seconds).
+about 2.5 minutes (the healthy 3D pair under a minute, the 2D cases seconds): about 8
+minutes for the four pressures.
 Resumable: a case whose CSV is in results/polyp-3d-time/runs is read back, not rerun.
 Writes summary.csv, slices.csv and polyp_3d_time.png there.
 """
 import argparse
+import concurrent.futures as cf
 import csv
 import os
 import subprocess
@@ -39,21 +41,26 @@ MODELS = {
 }
 
 
-def run(tag, settings, stop):
-    """The CLI run of one case (or the one already in runs/): (outputs, slices)."""
+def run(tag, settings, stop, p_sub):
+    """The CLI run of one case (or the one already in runs/): (outputs, slices), or the
+    model's error message (a run that leaves the model's range)."""
     runs = os.path.join(OUT, 'runs')
     os.makedirs(runs, exist_ok=True)
     out, sl = os.path.join(runs, f'{tag}.csv'), os.path.join(runs, f'{tag}_slices.csv')
     if not (os.path.exists(out) and os.path.exists(sl)):
-        args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--out', out + '.part',
-                '--slices-out', sl + '.part']
+        args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--p-sub', str(p_sub),
+                '--out', out + '.part', '--slices-out', sl + '.part']
         if settings.get('model_dim') == 3:
             args += ['--set', f"cache_dir={os.path.join(OUT, 'cache')}"]
         for k, v in settings.items():
             args += ['--set', f'{k}={v}']
         t0 = time.time()
         print(f'{tag}: running {stop} s ...', flush=True)
-        subprocess.run(args, check=True)
+        r = subprocess.run(args, capture_output=True, text=True)
+        if r.returncode != 0:
+            message = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else 'failed'
+            print(f'{tag}: {message}', flush=True)
+            return message
         os.replace(out + '.part', out)
         os.replace(sl + '.part', sl)
         print(f'{tag}: {time.time() - t0:.0f} s', flush=True)
@@ -66,50 +73,82 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--stop', type=float, default=0.25, help='simulated time of each case [s]')
     ap.add_argument('--window', type=float, default=0.1, help='measured over the last WINDOW seconds')
+    ap.add_argument('--pressures', type=float, nargs='+', default=[700.0, 800.0, 900.0, 1000.0],
+                    help='subglottal pressures [Pa]')
     a = ap.parse_args()
     rows, slices, traces = [], [], {}
-    for model, base in MODELS.items():
-        for fold, extra in (('healthy', {}), ('left polyp', POLYP)):
-            tag = f"{model.split()[0]}_{'polyp' if extra else 'healthy'}_{a.stop:g}s"
-            d, e = run(tag, {**base, **extra}, a.stop)
-            t0 = a.stop - a.window
-            m = source_metrics(d, t0)
-            late = d['time'] >= t0
-            n = int(e['slice'].max()) + 1
-            closed = e['closed'].reshape(-1, n)[late]
-            rows.append({'model': model, 'fold': fold,
-                         **{k: m[k] for k in ('F0_Hz', 'mean_flow_cm3_s', 'ac_flow_cm3_s', 'closed_quotient',
-                                              'open_quotient', 'mfdr_L_s2', 'pulses_per_cycle', 'jitter',
-                                              'probe_p2p_mm')},
-                         'closed_fraction_mean': float(np.mean(d['closed_fraction'][late]))})
-            for j in range(n):
-                slices.append({'model': model, 'fold': fold, 'slice': j, 'z_m': float(e['z'][j]),
-                               'closed_fraction': float(closed[:, j].mean())})
+    # The pressure whose waveforms and closure are plotted.
+    shown = 800.0 if 800.0 in a.pressures else a.pressures[len(a.pressures) // 2]
+    cases = [(model, fold, p) for model in MODELS for fold in ('healthy', 'left polyp') for p in a.pressures]
+
+    def case(c):
+        model, fold, p = c
+        tag = f"{model.split()[0]}_{'healthy' if fold == 'healthy' else 'polyp'}_{a.stop:g}s" + \
+            ('' if p == 800.0 else f'_{p:g}Pa')
+        return run(tag, {**MODELS[model], **({} if fold == 'healthy' else POLYP)}, a.stop, p)
+
+    # The first 3D case of each pair builds its reduced bases (and caches them): those
+    # two run side by side, then every other case, two at a time.
+    with cf.ThreadPoolExecutor(2) as ex:
+        first = [next(c for c in cases if c[0] != '2D' and c[1] == fold) for fold in ('healthy', 'left polyp')]
+        done = dict(zip(first, ex.map(case, first)))
+        rest = [c for c in cases if c not in done]
+        done.update(zip(rest, ex.map(case, rest)))
+    for model, fold, p_sub in cases:
+        result = done[(model, fold, p_sub)]
+        if isinstance(result, str):
+            rows.append({'model': model, 'fold': fold, 'p_sub_Pa': p_sub, 'error': result})
+            continue
+        d, e = result
+        t0 = a.stop - a.window
+        m = source_metrics(d, t0)
+        late = d['time'] >= t0
+        n = int(e['slice'].max()) + 1
+        closed = e['closed'].reshape(-1, n)[late]
+        rows.append({'model': model, 'fold': fold, 'p_sub_Pa': p_sub,
+                     **{k: m[k] for k in ('F0_Hz', 'mean_flow_cm3_s', 'ac_flow_cm3_s', 'closed_quotient',
+                                          'open_quotient', 'mfdr_L_s2', 'pulses_per_cycle', 'jitter',
+                                          'probe_p2p_mm')},
+                     'closed_fraction_mean': float(np.mean(d['closed_fraction'][late]))})
+        for j in range(n):
+            slices.append({'model': model, 'fold': fold, 'p_sub_Pa': p_sub, 'slice': j,
+                           'z_m': float(e['z'][j]), 'closed_fraction': float(closed[:, j].mean())})
+        if p_sub == shown:
             traces[(model, fold)] = (d['time'][late], d['Q'][late] * 1e6)
-            print(model, fold, ' '.join(f'{k}={v:.4g}' for k, v in rows[-1].items() if isinstance(v, float)),
-                  flush=True)
+        print(model, fold, ' '.join(f'{k}={v:.4g}' for k, v in rows[-1].items() if isinstance(v, float)),
+              flush=True)
     for name, table in (('summary', rows), ('slices', slices)):
+        keys = list(dict.fromkeys(k for r in table for k in r))
         with open(os.path.join(OUT, f'{name}.csv'), 'w', newline='') as f:
-            w = csv.DictWriter(f, fieldnames=list(table[0]))
+            w = csv.DictWriter(f, fieldnames=keys)
             w.writeheader()
             w.writerows(table)
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 2, figsize=(11, 3.6))
+    fig, ax = plt.subplots(1, 3, figsize=(15, 3.6))
     for (model, fold), (t, q) in traces.items():
         ax[0].plot(t, q, label=f'{model}, {fold}', lw=0.9)
     ax[0].set_xlabel('t [s]')
-    ax[0].set_ylabel('Q [cm³/s]')
+    ax[0].set_ylabel(f'Q [cm³/s] at {shown:g} Pa')
     ax[0].legend(fontsize=7)
     for model in MODELS:
         for fold in ('healthy', 'left polyp'):
-            s = [r for r in slices if r['model'] == model and r['fold'] == fold]
+            s = [r for r in slices if r['model'] == model and r['fold'] == fold and r['p_sub_Pa'] == shown]
             ax[1].plot([r['z_m'] * 1e3 for r in s], [r['closed_fraction'] for r in s], 'o-', ms=3,
                        label=f'{model}, {fold}')
     ax[1].set_xlabel('z [mm]')
-    ax[1].set_ylabel('closed fraction of the time')
+    ax[1].set_ylabel(f'closed fraction of the time at {shown:g} Pa')
     ax[1].legend(fontsize=7)
+    for model in MODELS:
+        for fold in ('healthy', 'left polyp'):
+            # A run whose flow swings by less than 10 cm³/s rests (its "F0" is a ripple's).
+            r = [x for x in rows if x['model'] == model and x['fold'] == fold and 'F0_Hz' in x
+                 and x['ac_flow_cm3_s'] >= 10.0]
+            ax[2].plot([x['p_sub_Pa'] for x in r], [x['F0_Hz'] for x in r], 'o-', label=f'{model}, {fold}')
+    ax[2].set_xlabel('p_sub [Pa]')
+    ax[2].set_ylabel('F0 [Hz]')
+    ax[2].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(OUT, 'polyp_3d_time.png'), dpi=110)
     print(f'wrote {OUT}/summary.csv, slices.csv, polyp_3d_time.png')
