@@ -297,6 +297,9 @@ impl InPlaneLargeStrain {
         f_star: &[f64],
         f: &mut [f64],
     ) -> Result<(SettleStats, bool), SettleError> {
+        if self.largest_gradient(u) < RESOLVED_STRAIN {
+            return Ok((SettleStats::default(), false));
+        }
         let n = u.len();
         let inverted = |e: Inverted| {
             SettleError::NoConvergence(format!("element {} turned inside out", e.element))
@@ -312,9 +315,6 @@ impl InPlaneLargeStrain {
         );
         let mut stats = SettleStats::default();
         let mut g = vec![0.0; n];
-        if self.largest_gradient(u) < RESOLVED_STRAIN {
-            return Ok((stats, false));
-        }
         if self.force(u, f).is_ok() {
             for i in 0..n {
                 g[i] = f[i] - f_star[i];
