@@ -27,6 +27,7 @@ import csv
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import time
@@ -42,6 +43,11 @@ EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'v
 OUT = os.path.join(ROOT, 'results', 'source')
 # Parameters set in every case (--base): a candidate default surveyed as the default is.
 BASE = {}
+
+
+def log_uniform(rng, a, b):
+    """A draw of `rng` log-uniform on [a, b] (the random searches' moduli)."""
+    return math.exp(rng.uniform(math.log(a), math.log(b)))
 
 # One sweep per calibrated default: parameter and its values (the default among them).
 SENSITIVITY = {
@@ -209,21 +215,15 @@ def large_deformation_search(count=60, seed=7):
     """A random search of the published ranges with the large-strain fold (b = 0) at
     800 Pa: `count` sets, log-uniform moduli, 0.4 s runs measured over their last 0.2 s
     (README, Large deformation)."""
-    import math
-    import random
     rng = random.Random(seed)
-
-    def log_uniform(a, b):
-        return math.exp(rng.uniform(math.log(a), math.log(b)))
-
     cases = []
     for i in range(count):
         s = {'large_deformation': 'true', 'strain_stiffening': 0,
-             'cover.E_p': round(log_uniform(300, 3000)), 'ligament.E_p': round(log_uniform(500, 4000)),
-             'body.E_p': round(log_uniform(800, 8000)), 'cover.G_z': round(log_uniform(1000, 20000)),
-             'ligament.G_z': round(log_uniform(2000, 40000)), 'body.G_z': round(log_uniform(3000, 40000)),
+             'cover.E_p': round(log_uniform(rng, 300, 3000)), 'ligament.E_p': round(log_uniform(rng, 500, 4000)),
+             'body.E_p': round(log_uniform(rng, 800, 8000)), 'cover.G_z': round(log_uniform(rng, 1000, 20000)),
+             'ligament.G_z': round(log_uniform(rng, 2000, 40000)), 'body.G_z': round(log_uniform(rng, 3000, 40000)),
              'elongation': round(rng.uniform(-0.3, 0.1), 3), 'rest_gap': round(rng.uniform(-2e-4, 5e-5), 6),
-             'rayleigh_beta': round(log_uniform(2e-5, 6e-5), 7)}
+             'rayleigh_beta': round(log_uniform(rng, 2e-5, 6e-5), 7)}
         cases.append((dict(s, case=i), s, 800.0))
     return run_cases(cases, 'large_deformation_search', stop=0.4, window=0.2)
 
@@ -574,19 +574,14 @@ def cover_shear_search(count=120, seed=28):
     2.0 / 3.3 / 4.0), cover G_z 8-15 kPa, ligament G_z 5-20 kPa, rayleigh_beta 2-6e-5 s,
     uniform rest gap -0.05...+0.05 mm and fold length 1.2-1.7 cm; 0.5 s runs over the last
     0.3 s, each row with the count of issue 6's targets met; about 4 minutes."""
-    import random
     rng = random.Random(seed)
-
-    def log_uniform(a, b):
-        return math.exp(rng.uniform(math.log(a), math.log(b)))
-
     cases = []
     for i in range(count):
         st = {'face_pressures': 'true',
-              'cover.E_p': round(log_uniform(1000, 4000)), 'ligament.E_p': round(log_uniform(1500, 6000)),
-              'body.E_p': round(log_uniform(3000, 10000)), 'cover.G_z': round(log_uniform(8000, 15000)),
-              'ligament.G_z': round(log_uniform(5000, 20000)),
-              'rayleigh_beta': round(log_uniform(2e-5, 6e-5), 7),
+              'cover.E_p': round(log_uniform(rng, 1000, 4000)), 'ligament.E_p': round(log_uniform(rng, 1500, 6000)),
+              'body.E_p': round(log_uniform(rng, 3000, 10000)), 'cover.G_z': round(log_uniform(rng, 8000, 15000)),
+              'ligament.G_z': round(log_uniform(rng, 5000, 20000)),
+              'rayleigh_beta': round(log_uniform(rng, 2e-5, 6e-5), 7),
               'rest_gap': round(rng.uniform(-5e-5, 5e-5), 7), 'fold_length': round(rng.uniform(0.012, 0.017), 4)}
         cases.append((dict(st, case=i), st, 800.0))
     rows = run_cases(cases, 'cover_shear_search')
@@ -608,18 +603,15 @@ def published_cover_onset(count=90, seed=29, p_max=1200.0):
     1.3-1.8 cm, rayleigh_beta 2-4e-5 s; seed 29. Which root leads: does any set go
     unstable first on a low mode (below 160 Hz), where a cycle would start from its own
     onset rather than be carried by collision? About 10 minutes on two cores."""
-    import random
     from onset_scan import find_onset
     rng = random.Random(seed)
-
-    def log_uniform(a, b):
-        return math.exp(rng.uniform(math.log(a), math.log(b)))
-
     sets = []
     for _ in range(count):
         sets.append({**BASE, 'cover.E_p': 2041, 'cover.G_z': 10000, 'face_pressures': 'true',
-                     'ligament.E_p': round(log_uniform(850, 4000)), 'body.E_p': round(log_uniform(2000, 10000)),
-                     'ligament.G_z': round(log_uniform(3000, 40000)), 'body.G_z': round(log_uniform(4000, 40000)),
+                     'ligament.E_p': round(log_uniform(rng, 850, 4000)),
+                     'body.E_p': round(log_uniform(rng, 2000, 10000)),
+                     'ligament.G_z': round(log_uniform(rng, 3000, 40000)),
+                     'body.G_z': round(log_uniform(rng, 4000, 40000)),
                      'elongation': round(rng.uniform(-0.15, 0.1), 3), 'rest_gap': round(rng.uniform(-5e-5, 5e-5), 7),
                      'fold_length': round(rng.uniform(0.013, 0.018), 4),
                      'rayleigh_beta': float(f'{rng.uniform(2e-5, 4e-5):.3g}')})
