@@ -13,7 +13,8 @@ took 11 minutes to build on this project's 2-core machine with another job runni
 are kept in results/polyp-3d-time/cache for the next run; with them the 0.25 s run takes
 about 2.5 minutes (the healthy 3D pair under a minute, the 2D cases seconds): about 8
 minutes for the four pressures.
-Resumable: a case whose CSV is in results/polyp-3d-time/runs is read back, not rerun.
+Resumable: a case whose CSVs (or, for a run that left the model's range, its .error
+file) are in results/polyp-3d-time/runs is read back, not rerun.
 Writes summary.csv, slices.csv and polyp_3d_time.png there.
 """
 import argparse
@@ -47,6 +48,10 @@ def run(tag, settings, stop, p_sub):
     runs = os.path.join(OUT, 'runs')
     os.makedirs(runs, exist_ok=True)
     out, sl = os.path.join(runs, f'{tag}.csv'), os.path.join(runs, f'{tag}_slices.csv')
+    failed = os.path.join(runs, f'{tag}.error')
+    if os.path.exists(failed):
+        with open(failed) as f:
+            return f.read()
     if not (os.path.exists(out) and os.path.exists(sl)):
         args = [EXE, 'simulate', '--quiet', '--stop-time', str(stop), '--p-sub', str(p_sub),
                 '--out', out + '.part', '--slices-out', sl + '.part']
@@ -60,6 +65,11 @@ def run(tag, settings, stop, p_sub):
         if r.returncode != 0:
             message = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else 'failed'
             print(f'{tag}: {message}', flush=True)
+            for part in (out + '.part', sl + '.part'):
+                if os.path.exists(part):
+                    os.remove(part)
+            with open(failed, 'w') as f:
+                f.write(message)
             return message
         os.replace(out + '.part', out)
         os.replace(sl + '.part', sl)
@@ -83,8 +93,7 @@ def main():
 
     def case(c):
         model, fold, p = c
-        tag = f"{model.split()[0]}_{'healthy' if fold == 'healthy' else 'polyp'}_{a.stop:g}s" + \
-            ('' if p == 800.0 else f'_{p:g}Pa')
+        tag = f"{model.split()[0]}_{'healthy' if fold == 'healthy' else 'polyp'}_{a.stop:g}s_{p:g}Pa"
         return run(tag, {**MODELS[model], **({} if fold == 'healthy' else POLYP)}, a.stop, p)
 
     # The first 3D case of each pair builds its reduced bases (and caches them): those
