@@ -8,6 +8,12 @@ and compares F0, flows, MFDR and where along the fold the glottis closes:
 
     .venv/bin/python tests/python/polyp_3d_time.py [--stop 0.25] [--window 0.1] [--pressures P ...]
 
+With --pitch-intensity it is the thesis's pitch-intensity study in 3D: the healthy pair
+and the two polyps of `study.py pitch-intensity` (small: B 0.5, C 0.3 mm; large: B 1.0,
+C 0.6 mm; A 1.5 mm, its default, in 3D) at 600-1000 Pa, written as pitch_intensity.csv,
+pitch_intensity_slices.csv and pitch_intensity.png (each polyp's bases are built once,
+about 11 minutes, then cached; --jobs 1 runs one case at a time).
+
 The 3D polyp case is the slow one: its two reduced bases (93,930 DOFs, 0.43 and 0.47 GB)
 took 11 minutes to build on this project's 2-core machine with another job running, and
 are kept in results/polyp-3d-time/cache for the next run; with them the 0.25 s run takes
@@ -35,7 +41,16 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'vocalfold'))
 OUT = os.path.join(ROOT, 'results', 'polyp-3d-time')
 
-POLYP = {'left.polyp': 'true', 'left.polyp.B': 0.001, 'left.polyp.C': 0.001}
+# The polyps on the left fold, by name (the healthy pair is 'healthy'): this script's
+# own B = C = 1 mm, and the two sizes of study.py's pitch-intensity (study_designs.PAIRINGS).
+POLYPS = {
+    'left polyp': {'left.polyp': 'true', 'left.polyp.B': 0.001, 'left.polyp.C': 0.001},
+    'small polyp': {'left.polyp': 'true', 'left.polyp.B': 0.5e-3, 'left.polyp.C': 0.3e-3},
+    'large polyp': {'left.polyp': 'true', 'left.polyp.B': 1.0e-3, 'left.polyp.C': 0.6e-3},
+}
+# The tag of each fold's runs in runs/ ('polyp' for the first, as before).
+TAGS = {'healthy': 'healthy', 'left polyp': 'polyp', 'small polyp': 'small-polyp',
+        'large polyp': 'large-polyp'}
 MODELS = {
     '2D': {},
     '3D reduced': {'model_dim': 3, 'reduction': 1, 'n_modes': 400, 'interface_size': 0.00045},
@@ -83,23 +98,31 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--stop', type=float, default=0.25, help='simulated time of each case [s]')
     ap.add_argument('--window', type=float, default=0.1, help='measured over the last WINDOW seconds')
-    ap.add_argument('--pressures', type=float, nargs='+', default=[700.0, 800.0, 900.0, 1000.0],
-                    help='subglottal pressures [Pa]')
+    ap.add_argument('--pressures', type=float, nargs='+', help='subglottal pressures [Pa] '
+                    '(default 700-1000, with --pitch-intensity 600-1000 Pa)')
+    ap.add_argument('--pitch-intensity', action='store_true',
+                    help="the healthy pair and study.py pitch-intensity's two polyp sizes")
+    ap.add_argument('--jobs', type=int, default=2, help='cases run at a time')
     a = ap.parse_args()
+    folds = ['healthy'] + (['small polyp', 'large polyp'] if a.pitch_intensity else ['left polyp'])
+    # The CSVs of the table and of the closure along the fold.
+    names = ('pitch_intensity', 'pitch_intensity_slices') if a.pitch_intensity else ('summary', 'slices')
+    if a.pressures is None:
+        a.pressures = [600.0, 700.0, 800.0, 900.0, 1000.0] if a.pitch_intensity else [700.0, 800.0, 900.0, 1000.0]
     rows, slices, traces = [], [], {}
     # The pressure whose waveforms and closure are plotted.
     shown = 800.0 if 800.0 in a.pressures else a.pressures[len(a.pressures) // 2]
-    cases = [(model, fold, p) for model in MODELS for fold in ('healthy', 'left polyp') for p in a.pressures]
+    cases = [(model, fold, p) for model in MODELS for fold in folds for p in a.pressures]
 
     def case(c):
         model, fold, p = c
-        tag = f"{model.split()[0]}_{'healthy' if fold == 'healthy' else 'polyp'}_{a.stop:g}s_{p:g}Pa"
-        return run(tag, {**MODELS[model], **({} if fold == 'healthy' else POLYP)}, a.stop, p)
+        tag = f"{model.split()[0]}_{TAGS[fold]}_{a.stop:g}s_{p:g}Pa"
+        return run(tag, {**MODELS[model], **POLYPS.get(fold, {})}, a.stop, p)
 
     # The first 3D case of each pair builds its reduced bases (and caches them): those
-    # two run side by side, then every other case, two at a time.
-    with cf.ThreadPoolExecutor(2) as ex:
-        first = [next(c for c in cases if c[0] != '2D' and c[1] == fold) for fold in ('healthy', 'left polyp')]
+    # run first, side by side, then every other case, `--jobs` at a time.
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        first = [next(c for c in cases if c[0] != '2D' and c[1] == fold) for fold in folds]
         done = dict(zip(first, ex.map(case, first)))
         rest = [c for c in cases if c not in done]
         done.update(zip(rest, ex.map(case, rest)))
@@ -126,7 +149,7 @@ def main():
             traces[(model, fold)] = (d['time'][late], d['Q'][late] * 1e6)
         print(model, fold, ' '.join(f'{k}={v:.4g}' for k, v in rows[-1].items() if isinstance(v, float)),
               flush=True)
-    for name, table in (('summary', rows), ('slices', slices)):
+    for name, table in zip(names, (rows, slices)):
         keys = list(dict.fromkeys(k for r in table for k in r))
         with open(os.path.join(OUT, f'{name}.csv'), 'w', newline='') as f:
             w = csv.DictWriter(f, fieldnames=keys)
@@ -142,7 +165,7 @@ def main():
     ax[0].set_ylabel(f'Q [cm³/s] at {shown:g} Pa')
     ax[0].legend(fontsize=7)
     for model in MODELS:
-        for fold in ('healthy', 'left polyp'):
+        for fold in folds:
             s = [r for r in slices if r['model'] == model and r['fold'] == fold and r['p_sub_Pa'] == shown]
             ax[1].plot([r['z_m'] * 1e3 for r in s], [r['closed_fraction'] for r in s], 'o-', ms=3,
                        label=f'{model}, {fold}')
@@ -150,7 +173,7 @@ def main():
     ax[1].set_ylabel(f'closed fraction of the time at {shown:g} Pa')
     ax[1].legend(fontsize=7)
     for model in MODELS:
-        for fold in ('healthy', 'left polyp'):
+        for fold in folds:
             # A run whose flow swings by less than 10 cm³/s rests (its "F0" is a ripple's).
             r = [x for x in rows if x['model'] == model and x['fold'] == fold and 'F0_Hz' in x
                  and x['ac_flow_cm3_s'] >= 10.0]
@@ -159,8 +182,9 @@ def main():
     ax[2].set_ylabel('F0 [Hz]')
     ax[2].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(OUT, 'polyp_3d_time.png'), dpi=110)
-    print(f'wrote {OUT}/summary.csv, slices.csv, polyp_3d_time.png')
+    picture = 'pitch_intensity.png' if a.pitch_intensity else 'polyp_3d_time.png'
+    fig.savefig(os.path.join(OUT, picture), dpi=110)
+    print(f'wrote {OUT}/{names[0]}.csv, {names[1]}.csv, {picture}')
 
 
 if __name__ == '__main__':
