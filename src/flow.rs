@@ -156,26 +156,7 @@ impl FlowSolution {
     /// `pressure_at(x)`, its search started from `hint` and left there for the
     /// next x (a walk along the surface costs O(1) a point).
     pub fn pressure_near(&self, x: f64, hint: &mut usize) -> f64 {
-        self.pressure_with(self.dir * x, |s| self.locate(s, hint))
-    }
-
-    /// `pressure_near(x)` for x = `x_mid`, the midpoint of the segment from station
-    /// `k` to station k + 1 in ascending x (the channel's stations, before any
-    /// reversal of the flow's direction): the segment is known, so there is no
-    /// search, and the gap there is the mean of its ends' (what the search's
-    /// interpolation gives at the midpoint, but for round-off).
-    pub fn pressure_between_stations(&self, k: usize, x_mid: f64) -> f64 {
-        self.pressure_with(self.dir * x_mid, |_| {
-            let n = self.s.len();
-            debug_assert!(k + 2 <= n);
-            let i = if self.dir > 0.0 { k } else { n - 2 - k };
-            (i, self.h[i] + 0.5 * (self.h[i + 1] - self.h[i]))
-        })
-    }
-
-    /// The pressure at s (in the direction solved), `segment` giving the segment
-    /// i it lies in and the gap there where the channel is open upstream of it.
-    fn pressure_with(&self, s: f64, segment: impl FnOnce(f64) -> (usize, f64)) -> f64 {
+        let s = self.dir * x;
         if self.s.len() < 2 {
             return self.p_up;
         }
@@ -185,7 +166,7 @@ impl FlowSolution {
         if self.closed {
             return self.p_up;
         }
-        let (i, h) = segment(s);
+        let (i, h) = self.locate(s, hint);
         let a = self.length * h;
         let mut p = self.p_up - self.bernoulli * (1.0 / (a * a) - self.inv_a0_sq);
         if self.viscous {
@@ -520,31 +501,6 @@ mod tests {
         for &xi in &[0.0, 1.2e-3, 2.9e-3] {
             let expected = dp - q * 12.0 * p.mu * xi / (p.length * h0.powi(3));
             assert!((sol.pressure_at(xi) - expected).abs() < 1e-9 * dp);
-        }
-    }
-
-    #[test]
-    fn the_pressure_between_known_stations_is_the_searched_one() {
-        // Every segment's midpoint, forward and reversed flow, open and closed, with
-        // and without viscosity: the known segment gives the search's pressure but
-        // for the round-off of the interpolation weight (exactly ½ against (s − sᵢ)/Δs).
-        let (x, h) = channel();
-        let mut shut = h.clone();
-        shut[30] = 1e-6;
-        for (h, viscous) in [(&h, true), (&h, false), (&shut, true)] {
-            for (p_sub, p_supra) in [(800.0, 0.0), (100.0, 600.0)] {
-                let sol = solved(&params(viscous), &x, h, p_sub, p_supra, 1e-5);
-                let mut hint = 0;
-                for k in 0..x.len() - 1 {
-                    let mid = 0.5 * (x[k] + x[k + 1]);
-                    let searched = sol.pressure_near(mid, &mut hint);
-                    let known = sol.pressure_between_stations(k, mid);
-                    assert!(
-                        (known - searched).abs() <= 1e-12 * p_sub.max(p_supra),
-                        "segment {k}: {known} vs {searched}"
-                    );
-                }
-            }
         }
     }
 

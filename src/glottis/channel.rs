@@ -169,7 +169,6 @@ pub fn glottal_gap(left: &[[f64; 2]], right: &[[f64; 2]], ch: &mut ChannelBuffer
     if crate::solver::same_bits(left.as_flattened(), right.as_flattened()) {
         return mirrored_gap(left, ch);
     }
-    ch.stations_are_nodes = false;
     let (l0, l1) = x_range(left);
     let (r0, r1) = x_range(right);
     let (x0, x1) = (l0.max(r0), l1.min(r1));
@@ -216,16 +215,22 @@ pub fn mirrored_gap(surface: &[[f64; 2]], ch: &mut ChannelBuffers) {
     if n >= 2 && surface.windows(2).all(|w| w[1][0] - w[0][0] > tolerance) {
         // The usual case, a medial surface whose x rises node by node: the stations
         // are its nodes, and the only segments over node i are the two that meet
-        // there, both of which pass through (x_i, y_i). The gap there is 2 y_i: the
-        // walk below gives the same but for the round-off of evaluating a segment
-        // at its own end (a division a node, an eighth of a reduced step's time).
+        // there. The walk below gives, twice, y_0 at the first node (segment 0 at its
+        // own first node), min(segment i−1 at x_i, y_i) inside, and segment n−2 at
+        // the last node (no segment starts there): the same values, bit for bit,
+        // without the runs and the searches.
         ch.hs.clear();
-        xs.extend(surface.iter().map(|p| p[0]));
-        ch.hs.extend(surface.iter().map(|p| 2.0 * p[1]));
-        ch.stations_are_nodes = true;
+        for (i, p) in surface.iter().enumerate() {
+            xs.push(p[0]);
+            let best = match i {
+                0 => p[1],
+                _ if i == n - 1 => segment_y(surface[i - 1], *p, p[0]),
+                _ => segment_y(surface[i - 1], *p, p[0]).min(p[1]),
+            };
+            ch.hs.push((0.0 + best) + best);
+        }
         return;
     }
-    ch.stations_are_nodes = false;
     xs.extend(
         surface
             .iter()
@@ -250,7 +255,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn mirror_symmetric_surfaces_give_the_two_walks_gap() {
+    fn mirror_symmetric_surfaces_give_the_two_walks_gap_to_the_bit() {
         // A surface that folds back over itself once, as the symmetric pair's two.
         let surface: Vec<[f64; 2]> = (0..23)
             .map(|i| {
@@ -284,11 +289,7 @@ mod tests {
                 add_surface_y(s, &ch.xs, &mut two, &mut best, &mut runs);
             }
             assert!(ch.xs.len() > 15);
-            // A surface rising node by node takes 2 y at its nodes, the walk the
-            // segments' values there: equal but for the round-off of one division.
-            for (h, w) in ch.hs.iter().zip(&two) {
-                assert!((h - w).abs() <= 4.0 * f64::EPSILON * w.abs(), "{h} vs {w}");
-            }
+            assert_eq!(ch.hs, two);
         }
     }
 

@@ -59,10 +59,6 @@ pub struct ChannelBuffers {
     pub xs: Vec<f64>,
     /// The gap between the folds at each station [m].
     pub hs: Vec<f64>,
-    /// The stations are the nodes of the one medial surface the gap was made
-    /// from, in its order (`mirrored_gap`'s usual case): segment k of that surface
-    /// runs from station k to k + 1.
-    pub stations_are_nodes: bool,
     /// Work buffers of `glottal_gap`.
     best: Vec<f64>,
     runs: Vec<(usize, usize, bool)>,

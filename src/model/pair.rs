@@ -637,19 +637,12 @@ impl VocalFoldPair {
                 // The segment midpoints run along the surface: each search starts
                 // where the last one ended.
                 let mut hint = 0;
-                // Where the stations are this surface's nodes, segment k lies
-                // between stations k and k + 1: no search.
-                let mut segment = 0;
-                let known = mirrored && self.channels[j].stations_are_nodes;
                 let r = fold.slice_points(j);
                 fold.add_pressure_forces(
                     &self.surfaces[side][j],
                     |xa, xb| {
                         if smooth {
                             sj.segment_pressure(xa, xb, &mut hint)
-                        } else if known {
-                            segment += 1;
-                            sj.pressure_between_stations(segment - 1, 0.5 * (xa + xb))
                         } else {
                             sj.pressure_near(0.5 * (xa + xb), &mut hint)
                         }
