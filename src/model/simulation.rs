@@ -169,6 +169,10 @@ impl Simulation {
             .ok_or_else(|| ModelError::Parameter("the model is not initialized".into()))?;
         run.pair.advance(&mut run.state, &inputs, h)?;
         run.outputs = run.pair.outputs(&run.state, &inputs);
+        // They are the outputs of this state and these inputs: an input set before
+        // the step (what a master does every step) no longer makes them stale, and
+        // the reads after the step do not solve the flow again.
+        run.stale = false;
         Ok(())
     }
 
@@ -394,5 +398,39 @@ impl Simulation {
         self.initialized = snap.initialized;
         self.run = run;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_step_after_an_input_leaves_its_outputs_fresh() {
+        // A master sets the inputs before every fmi2DoStep. The step's outputs are
+        // those of its state and inputs, so the reads after it must take them as
+        // they are (they were solved again: a third flow solve a step), and they
+        // must be what a fresh computation gives; an input set after the step
+        // makes them stale again (the flow answers p_sub at once).
+        let mut sim = Simulation::new(None);
+        sim.initialize().unwrap();
+        let dt = sim.params.dt;
+        for _ in 0..40 {
+            sim.set_real(vr::P_SUB, 800.0).unwrap();
+            sim.do_step(dt).unwrap();
+        }
+        let inputs = sim.inputs;
+        let run = sim.run.as_mut().unwrap();
+        assert!(!run.stale, "the step's own outputs count as stale");
+        let fresh = run.pair.outputs(&run.state, &inputs);
+        assert_eq!(fresh, run.outputs);
+        let q = sim.get_real(vr::Q).unwrap();
+        assert_eq!(q, fresh.q);
+        sim.set_real(vr::P_SUB, 900.0).unwrap();
+        assert!(sim.run.as_ref().unwrap().stale);
+        assert!(
+            sim.get_real(vr::Q).unwrap() > q,
+            "the flow answers the new p_sub"
+        );
     }
 }

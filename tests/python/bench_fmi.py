@@ -1,0 +1,173 @@
+"""Issue 9: what a communication step costs through the FMI interface, beside the physics.
+
+    .venv/bin/python tests/python/bench_fmi.py [--rounds 5] [--duration 0.2] [--cpu 1]
+
+For the reduced 40-mode pair (`reduction = 1`) and the full-order pair, each round runs,
+one after the other on one core (`taskset -c CPU`):
+  - `vocalfold bench`: the model's own step (`Simulation::do_step`, outputs included), no FMI;
+  - `tests/bench/fmi_loop.c` (built here with the system's C compiler): a C master that, at
+    every 1/44,100 s communication step, sets p_sub, calls fmi2DoStep and reads every Real
+    output of fmus/VocalFold.fmu through fmi2GetReal;
+  - the same loop in Python through FMPy's FMU2Slave (a quarter of the steps).
+so that the three are compared as ratios within one run (timings on this machine are
+noisy: the fastest and the median of the rounds are reported). Needs fmus/VocalFold.fmu
+(`vocalfold package`) and target/release/vocalfold. Writes results/bench_fmi.json.
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+import zipfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
+EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'vocalfold'))
+FMU = os.path.join(ROOT, 'fmus', 'VocalFold.fmu')
+HARNESS = os.path.join(ROOT, 'tests', 'bench', 'fmi_loop.c')
+STEP = 1.0 / 44100.0
+WARMUP = 0.02  # s simulated before the timing starts (into the limit cycle), as `vocalfold bench`
+CONFIGS = {'reduced, 40 modes': {'reduction': '1'}, 'full order': {}}
+
+
+def variables(md):
+    """name -> (value reference, type letter r/i/b, causality) of modelDescription.xml."""
+    out = {}
+    for v in ET.parse(md).getroot().iter('ScalarVariable'):
+        kind = next(iter(v)).tag
+        out[v.get('name')] = (int(v.get('valueReference')), {'Real': 'r', 'Integer': 'i', 'Boolean': 'b'}.get(kind, '?'),
+                              v.get('causality'), kind)
+    return out
+
+
+def pinned(cmd, cpu):
+    return (['taskset', '-c', str(cpu)] + cmd) if cpu is not None and shutil.which('taskset') else cmd
+
+
+def physics(settings, duration, cpu):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, 'bench.json')
+        cmd = [EXE, 'bench', '--duration', repr(duration), '--out', out]
+        for k, v in settings.items():
+            cmd += ['--set', f'{k}={v}']
+        subprocess.run(pinned(cmd, cpu), check=True, capture_output=True, text=True)
+        with open(out) as f:
+            return json.load(f)['us_per_step']
+
+
+def c_loop(harness, binary, guid, resources, var, settings, duration, cpu):
+    outputs = ','.join(str(vr) for vr, t, c, _ in var.values() if c == 'output' and t == 'r')
+    starts = [f'{var[k][1]}:{var[k][0]}={v}' for k, v in settings.items()]
+    cmd = [harness, binary, guid, resources, repr(STEP), repr(WARMUP), repr(duration),
+           str(var['p_sub'][0]), outputs] + starts
+    r = subprocess.run(pinned(cmd, cpu), check=True, capture_output=True, text=True)
+    return json.loads(r.stdout)['us_per_step']
+
+
+def fmpy_loop(unzipped, md, var, settings, duration, cpu):
+    """The same loop in this process through FMPy (pinned to `cpu` while it runs)."""
+    from fmpy import read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    if cpu is not None and hasattr(os, 'sched_setaffinity'):
+        before = os.sched_getaffinity(0)
+        os.sched_setaffinity(0, {cpu})
+    try:
+        desc = read_model_description(md)
+        fmu = FMU2Slave(guid=desc.guid, unzipDirectory=unzipped, modelIdentifier=desc.coSimulation.modelIdentifier,
+                        instanceName='bench')
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        for k, v in settings.items():
+            vr, t, _, _ = var[k]
+            if t == 'i':
+                fmu.setInteger([vr], [int(v)])
+            elif t == 'b':
+                fmu.setBoolean([vr], [v in ('1', 'true')])
+            else:
+                fmu.setReal([vr], [float(v)])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        p_vr = [var['p_sub'][0]]
+        p = fmu.getReal(p_vr)
+        outputs = [vr for vr, t, c, _ in var.values() if c == 'output' and t == 'r']
+        n_warm, n_timed = round(WARMUP / STEP), round(duration / STEP)
+        t, t0 = 0.0, None
+        for k in range(n_warm + n_timed):
+            if k == n_warm:
+                t0 = time.perf_counter()
+            fmu.setReal(p_vr, p)
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
+            fmu.getReal(outputs)
+            t += STEP
+        per_step = (time.perf_counter() - t0) / n_timed
+        fmu.terminate()
+        fmu.freeInstance()
+        return per_step * 1e6
+    finally:
+        if cpu is not None and hasattr(os, 'sched_setaffinity'):
+            os.sched_setaffinity(0, before)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--rounds', type=int, default=5)
+    ap.add_argument('--duration', type=float, default=0.2, help='simulated time timed a run [s] (full order: a quarter)')
+    ap.add_argument('--cpu', type=int, default=1 if (os.cpu_count() or 1) > 1 else 0)
+    ap.add_argument('--out', default=os.path.join(ROOT, 'results', 'bench_fmi.json'))
+    a = ap.parse_args()
+    for path in (EXE, FMU):
+        if not os.path.exists(path):
+            sys.exit(f'{path} not found: run `cargo build --release` and `vocalfold package` first')
+    cc = shutil.which('cc') or shutil.which('gcc') or shutil.which('clang')
+    if cc is None:
+        sys.exit('no C compiler (cc, gcc or clang) for tests/bench/fmi_loop.c')
+    with tempfile.TemporaryDirectory(prefix='vf-bench-fmi-') as work:
+        harness = os.path.join(work, 'fmi_loop')
+        subprocess.run([cc, '-O2', '-o', harness, HARNESS, '-ldl'], check=True)
+        unzipped = os.path.join(work, 'fmu')
+        with zipfile.ZipFile(FMU) as z:
+            z.extractall(unzipped)
+        md = os.path.join(unzipped, 'modelDescription.xml')
+        guid = ET.parse(md).getroot().get('guid')
+        binary = os.path.join(unzipped, 'binaries', 'linux64', 'VocalFold.so')
+        resources = 'file://' + os.path.join(unzipped, 'resources')
+        var = variables(md)
+        samples = {c: {'physics': [], 'C master': [], 'FMPy master': []} for c in CONFIGS}
+        for r in range(a.rounds):
+            for name, settings in CONFIGS.items():
+                d = a.duration if settings else a.duration / 4
+                s = samples[name]
+                s['physics'].append(physics(settings, d, a.cpu))
+                s['C master'].append(c_loop(harness, binary, guid, resources, var, settings, d, a.cpu))
+                s['FMPy master'].append(fmpy_loop(unzipped, md, var, settings, d / 4, a.cpu))
+                print(f'round {r + 1}/{a.rounds} {name}: ' +
+                      ', '.join(f'{k} {v[-1]:.2f} µs' for k, v in s.items()), flush=True)
+    report = {'step_s': STEP, 'rounds': a.rounds, 'cpu': a.cpu,
+              'real_outputs_read': sum(1 for _, t, c, _ in var.values() if c == 'output' and t == 'r'),
+              'configs': {}}
+    print(f"\n| model | harness | µs a step (fastest / median of {a.rounds}) | × real time at 44.1 kHz (fastest) |")
+    print('|---|---|---|---|')
+    for name, s in samples.items():
+        entry = {k: {'us_min': min(v), 'us_median': statistics.median(v), 'us_all': v,
+                     'real_time_factor_best': (1e6 * STEP) / min(v)} for k, v in s.items()}
+        entry['fmi_overhead_us_min'] = min(s['C master']) - min(s['physics'])
+        entry['fmpy_overhead_us_min'] = min(s['FMPy master']) - min(s['physics'])
+        report['configs'][name] = entry
+        for k, e in entry.items():
+            if isinstance(e, dict):
+                print(f"| {name} | {k} | {e['us_min']:.2f} / {e['us_median']:.2f} | {e['real_time_factor_best']:.2f} |")
+    os.makedirs(os.path.dirname(a.out), exist_ok=True)
+    with open(a.out, 'w') as f:
+        json.dump(report, f, indent=2)
+    for name, e in report['configs'].items():
+        print(f"{name}: the FMI C interface adds {e['fmi_overhead_us_min']:.2f} µs a step, "
+              f"FMPy's Python loop {e['fmpy_overhead_us_min']:.2f} µs (fastest against fastest)")
+    print(f'wrote {a.out}')
+
+
+if __name__ == '__main__':
+    main()
