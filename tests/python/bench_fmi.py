@@ -36,12 +36,9 @@ CONFIGS = {'reduced, 40 modes': {'reduction': '1'}, 'full order': {}}
 
 def variables(md):
     """name -> (value reference, type letter r/i/b, causality) of modelDescription.xml."""
-    out = {}
-    for v in ET.parse(md).getroot().iter('ScalarVariable'):
-        kind = next(iter(v)).tag
-        out[v.get('name')] = (int(v.get('valueReference')), {'Real': 'r', 'Integer': 'i', 'Boolean': 'b'}.get(kind, '?'),
-                              v.get('causality'), kind)
-    return out
+    letters = {'Real': 'r', 'Integer': 'i', 'Boolean': 'b'}
+    return {v.get('name'): (int(v.get('valueReference')), letters.get(next(iter(v)).tag, '?'), v.get('causality'))
+            for v in ET.parse(md).getroot().iter('ScalarVariable')}
 
 
 def pinned(cmd, cpu):
@@ -60,7 +57,7 @@ def physics(settings, duration, cpu):
 
 
 def c_loop(harness, binary, guid, resources, var, settings, duration, cpu):
-    outputs = ','.join(str(vr) for vr, t, c, _ in var.values() if c == 'output' and t == 'r')
+    outputs = ','.join(str(vr) for vr, t, c in var.values() if c == 'output' and t == 'r')
     starts = [f'{var[k][1]}:{var[k][0]}={v}' for k, v in settings.items()]
     cmd = [harness, binary, guid, resources, repr(STEP), repr(WARMUP), repr(duration),
            str(var['p_sub'][0]), outputs] + starts
@@ -82,7 +79,7 @@ def fmpy_loop(unzipped, md, var, settings, duration, cpu):
         fmu.instantiate()
         fmu.setupExperiment(startTime=0.0)
         for k, v in settings.items():
-            vr, t, _, _ = var[k]
+            vr, t, _ = var[k]
             if t == 'i':
                 fmu.setInteger([vr], [int(v)])
             elif t == 'b':
@@ -93,7 +90,7 @@ def fmpy_loop(unzipped, md, var, settings, duration, cpu):
         fmu.exitInitializationMode()
         p_vr = [var['p_sub'][0]]
         p = fmu.getReal(p_vr)
-        outputs = [vr for vr, t, c, _ in var.values() if c == 'output' and t == 'r']
+        outputs = [vr for vr, t, c in var.values() if c == 'output' and t == 'r']
         n_warm, n_timed = round(WARMUP / STEP), round(duration / STEP)
         t, t0 = 0.0, None
         for k in range(n_warm + n_timed):
@@ -147,7 +144,7 @@ def main():
                 print(f'round {r + 1}/{a.rounds} {name}: ' +
                       ', '.join(f'{k} {v[-1]:.2f} µs' for k, v in s.items()), flush=True)
     report = {'step_s': STEP, 'rounds': a.rounds, 'cpu': a.cpu,
-              'real_outputs_read': sum(1 for _, t, c, _ in var.values() if c == 'output' and t == 'r'),
+              'real_outputs_read': sum(1 for _, t, c in var.values() if c == 'output' and t == 'r'),
               'configs': {}}
     print(f"\n| model | harness | µs a step (fastest / median of {a.rounds}) | × real time at 44.1 kHz (fastest) |")
     print('|---|---|---|---|')

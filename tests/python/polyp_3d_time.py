@@ -35,6 +35,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 from analysis import source_metrics  # noqa: E402
+from study_designs import PAIRINGS  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 # VOCALFOLD_EXE: another build (a copy, so that a long run survives a rebuild).
@@ -42,11 +43,10 @@ EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'v
 OUT = os.path.join(ROOT, 'results', 'polyp-3d-time')
 
 # The polyps on the left fold, by name (the healthy pair is 'healthy'): this script's
-# own B = C = 1 mm, and the two sizes of study.py's pitch-intensity (study_designs.PAIRINGS).
+# own B = C = 1 mm, and the two sizes of study.py's pitch-intensity.
 POLYPS = {
     'left polyp': {'left.polyp': 'true', 'left.polyp.B': 0.001, 'left.polyp.C': 0.001},
-    'small polyp': {'left.polyp': 'true', 'left.polyp.B': 0.5e-3, 'left.polyp.C': 0.3e-3},
-    'large polyp': {'left.polyp': 'true', 'left.polyp.B': 1.0e-3, 'left.polyp.C': 0.6e-3},
+    **{name: settings for name, settings in PAIRINGS.items() if name != 'healthy'},
 }
 # The tag of each fold's runs in runs/ ('polyp' for the first, as before).
 TAGS = {'healthy': 'healthy', 'left polyp': 'polyp', 'small polyp': 'small-polyp',
