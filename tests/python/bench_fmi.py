@@ -41,6 +41,18 @@ def variables(md):
             for v in ET.parse(md).getroot().iter('ScalarVariable')}
 
 
+def unpack(fmu, work):
+    """The FMU extracted into `work`: (folder, modelDescription.xml, GUID, shared library,
+    resource URI)."""
+    unzipped = os.path.join(work, 'fmu')
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(unzipped)
+    md = os.path.join(unzipped, 'modelDescription.xml')
+    guid = ET.parse(md).getroot().get('guid')
+    binary = os.path.join(unzipped, 'binaries', 'linux64', 'VocalFold.so')
+    return unzipped, md, guid, binary, 'file://' + os.path.join(unzipped, 'resources')
+
+
 def pinned(cmd, cpu):
     return (['taskset', '-c', str(cpu)] + cmd) if cpu is not None and shutil.which('taskset') else cmd
 
@@ -56,17 +68,35 @@ def physics(settings, duration, cpu):
             return json.load(f)['us_per_step']
 
 
-def c_loop(harness, binary, guid, resources, var, settings, duration, cpu):
-    outputs = ','.join(str(vr) for vr, t, c in var.values() if c == 'output' and t == 'r')
+def real_outputs(var):
+    """The value references of the Real outputs, Q's first (the checksum's)."""
+    outputs = [vr for vr, t, c in var.values() if c == 'output' and t == 'r']
+    return sorted(outputs, key=lambda vr: vr != var['Q'][0])
+
+
+def build_harness(work):
+    """tests/bench/fmi_loop.c compiled into `work` with the system's C compiler."""
+    cc = shutil.which('cc') or shutil.which('gcc') or shutil.which('clang')
+    if cc is None:
+        raise RuntimeError('no C compiler (cc, gcc or clang) for tests/bench/fmi_loop.c')
+    harness = os.path.join(work, 'fmi_loop')
+    subprocess.run([cc, '-O2', '-o', harness, HARNESS, '-ldl'], check=True)
+    return harness
+
+
+def c_loop(harness, binary, guid, resources, var, settings, duration, cpu, warmup=WARMUP):
+    """The C master's run: its JSON (us_per_step, checksum = Σ Q over every step)."""
+    outputs = ','.join(str(vr) for vr in real_outputs(var))
     starts = [f'{var[k][1]}:{var[k][0]}={v}' for k, v in settings.items()]
-    cmd = [harness, binary, guid, resources, repr(STEP), repr(WARMUP), repr(duration),
+    cmd = [harness, binary, guid, resources, repr(STEP), repr(warmup), repr(duration),
            str(var['p_sub'][0]), outputs] + starts
     r = subprocess.run(pinned(cmd, cpu), check=True, capture_output=True, text=True)
-    return json.loads(r.stdout)['us_per_step']
+    return json.loads(r.stdout)
 
 
-def fmpy_loop(unzipped, md, var, settings, duration, cpu):
-    """The same loop in this process through FMPy (pinned to `cpu` while it runs)."""
+def fmpy_loop(unzipped, md, var, settings, duration, cpu, warmup=WARMUP):
+    """The same loop in this process through FMPy (pinned to `cpu` while it runs):
+    (µs a step, Σ Q over every step as the C master sums it)."""
     from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
     if cpu is not None and hasattr(os, 'sched_setaffinity'):
@@ -90,20 +120,20 @@ def fmpy_loop(unzipped, md, var, settings, duration, cpu):
         fmu.exitInitializationMode()
         p_vr = [var['p_sub'][0]]
         p = fmu.getReal(p_vr)
-        outputs = [vr for vr, t, c in var.values() if c == 'output' and t == 'r']
-        n_warm, n_timed = round(WARMUP / STEP), round(duration / STEP)
-        t, t0 = 0.0, None
+        outputs = real_outputs(var)
+        n_warm, n_timed = round(warmup / STEP), round(duration / STEP)
+        t, t0, checksum = 0.0, None, 0.0
         for k in range(n_warm + n_timed):
             if k == n_warm:
                 t0 = time.perf_counter()
             fmu.setReal(p_vr, p)
             fmu.doStep(currentCommunicationPoint=t, communicationStepSize=STEP)
-            fmu.getReal(outputs)
+            checksum += fmu.getReal(outputs)[0]
             t += STEP
         per_step = (time.perf_counter() - t0) / n_timed
         fmu.terminate()
         fmu.freeInstance()
-        return per_step * 1e6
+        return per_step * 1e6, checksum
     finally:
         if cpu is not None and hasattr(os, 'sched_setaffinity'):
             os.sched_setaffinity(0, before)
@@ -119,19 +149,12 @@ def main():
     for path in (EXE, FMU):
         if not os.path.exists(path):
             sys.exit(f'{path} not found: run `cargo build --release` and `vocalfold package` first')
-    cc = shutil.which('cc') or shutil.which('gcc') or shutil.which('clang')
-    if cc is None:
-        sys.exit('no C compiler (cc, gcc or clang) for tests/bench/fmi_loop.c')
     with tempfile.TemporaryDirectory(prefix='vf-bench-fmi-') as work:
-        harness = os.path.join(work, 'fmi_loop')
-        subprocess.run([cc, '-O2', '-o', harness, HARNESS, '-ldl'], check=True)
-        unzipped = os.path.join(work, 'fmu')
-        with zipfile.ZipFile(FMU) as z:
-            z.extractall(unzipped)
-        md = os.path.join(unzipped, 'modelDescription.xml')
-        guid = ET.parse(md).getroot().get('guid')
-        binary = os.path.join(unzipped, 'binaries', 'linux64', 'VocalFold.so')
-        resources = 'file://' + os.path.join(unzipped, 'resources')
+        try:
+            harness = build_harness(work)
+        except RuntimeError as e:
+            sys.exit(str(e))
+        unzipped, md, guid, binary, resources = unpack(FMU, work)
         var = variables(md)
         samples = {c: {'physics': [], 'C master': [], 'FMPy master': []} for c in CONFIGS}
         for r in range(a.rounds):
@@ -139,12 +162,12 @@ def main():
                 d = a.duration if settings else a.duration / 4
                 s = samples[name]
                 s['physics'].append(physics(settings, d, a.cpu))
-                s['C master'].append(c_loop(harness, binary, guid, resources, var, settings, d, a.cpu))
-                s['FMPy master'].append(fmpy_loop(unzipped, md, var, settings, d / 4, a.cpu))
+                s['C master'].append(c_loop(harness, binary, guid, resources, var, settings, d, a.cpu)['us_per_step'])
+                s['FMPy master'].append(fmpy_loop(unzipped, md, var, settings, d / 4, a.cpu)[0])
                 print(f'round {r + 1}/{a.rounds} {name}: ' +
                       ', '.join(f'{k} {v[-1]:.2f} µs' for k, v in s.items()), flush=True)
     report = {'step_s': STEP, 'rounds': a.rounds, 'cpu': a.cpu,
-              'real_outputs_read': sum(1 for _, t, c in var.values() if c == 'output' and t == 'r'),
+              'real_outputs_read': len(real_outputs(var)),
               'configs': {}}
     print(f"\n| model | harness | µs a step (fastest / median of {a.rounds}) | × real time at 44.1 kHz (fastest) |")
     print('|---|---|---|---|')
