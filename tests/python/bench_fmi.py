@@ -22,8 +22,9 @@ import subprocess
 import sys
 import tempfile
 import time
-import xml.etree.ElementTree as ET
-import zipfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+import fmu_slaves  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 EXE = os.environ.get('VOCALFOLD_EXE', os.path.join(ROOT, 'target', 'release', 'vocalfold'))
@@ -31,26 +32,24 @@ FMU = os.path.join(ROOT, 'fmus', 'VocalFold.fmu')
 HARNESS = os.path.join(ROOT, 'tests', 'bench', 'fmi_loop.c')
 STEP = 1.0 / 44100.0
 WARMUP = 0.02  # s simulated before the timing starts (into the limit cycle), as `vocalfold bench`
-CONFIGS = {'reduced, 40 modes': {'reduction': '1'}, 'full order': {}}
+# Each model's start values and the share of `--duration` it is timed for (the full-order
+# step costs about ten reduced ones).
+CONFIGS = {'reduced, 40 modes': ({'reduction': '1'}, 1.0), 'full order': ({}, 0.25)}
 
 
 def variables(md):
-    """name -> (value reference, type letter r/i/b, causality) of modelDescription.xml."""
+    """name -> (value reference, type letter r/i/b, causality) of an FMPy model description."""
     letters = {'Real': 'r', 'Integer': 'i', 'Boolean': 'b'}
-    return {v.get('name'): (int(v.get('valueReference')), letters.get(next(iter(v)).tag, '?'), v.get('causality'))
-            for v in ET.parse(md).getroot().iter('ScalarVariable')}
+    return {v.name: (v.valueReference, letters.get(v.type, '?'), v.causality) for v in md.modelVariables}
 
 
-def unpack(fmu, work):
-    """The FMU extracted into `work`: (folder, modelDescription.xml, GUID, shared library,
-    resource URI)."""
-    unzipped = os.path.join(work, 'fmu')
-    with zipfile.ZipFile(fmu) as z:
-        z.extractall(unzipped)
-    md = os.path.join(unzipped, 'modelDescription.xml')
-    guid = ET.parse(md).getroot().get('guid')
-    binary = os.path.join(unzipped, 'binaries', 'linux64', 'VocalFold.so')
-    return unzipped, md, guid, binary, 'file://' + os.path.join(unzipped, 'resources')
+def unpack(work):
+    """fmus/VocalFold.fmu extracted into `work` (`fmu_slaves.unpack`) and what the C master
+    needs of it: (unpacked, GUID, shared library, resource URI)."""
+    unpacked = fmu_slaves.unpack('VocalFold', work)
+    d, md = unpacked
+    binary = os.path.join(d, 'binaries', 'linux64', f'{md.coSimulation.modelIdentifier}.so')
+    return unpacked, md.guid, binary, 'file://' + os.path.join(d, 'resources')
 
 
 def pinned(cmd, cpu):
@@ -94,19 +93,14 @@ def c_loop(harness, binary, guid, resources, var, settings, duration, cpu, warmu
     return json.loads(r.stdout)
 
 
-def fmpy_loop(unzipped, md, var, settings, duration, cpu, warmup=WARMUP):
+def fmpy_loop(unpacked, var, settings, duration, cpu, warmup=WARMUP):
     """The same loop in this process through FMPy (pinned to `cpu` while it runs):
     (µs a step, Σ Q over every step as the C master sums it)."""
-    from fmpy import read_model_description
-    from fmpy.fmi2 import FMU2Slave
     if cpu is not None and hasattr(os, 'sched_setaffinity'):
         before = os.sched_getaffinity(0)
         os.sched_setaffinity(0, {cpu})
     try:
-        desc = read_model_description(md)
-        fmu = FMU2Slave(guid=desc.guid, unzipDirectory=unzipped, modelIdentifier=desc.coSimulation.modelIdentifier,
-                        instanceName='bench')
-        fmu.instantiate()
+        fmu, _ = fmu_slaves.slave(unpacked, instance_name='bench')
         fmu.setupExperiment(startTime=0.0)
         for k, v in settings.items():
             vr, t, _ = var[k]
@@ -154,16 +148,16 @@ def main():
             harness = build_harness(work)
         except RuntimeError as e:
             sys.exit(str(e))
-        unzipped, md, guid, binary, resources = unpack(FMU, work)
-        var = variables(md)
+        unpacked, guid, binary, resources = unpack(work)
+        var = variables(unpacked[1])
         samples = {c: {'physics': [], 'C master': [], 'FMPy master': []} for c in CONFIGS}
         for r in range(a.rounds):
-            for name, settings in CONFIGS.items():
-                d = a.duration if settings else a.duration / 4
+            for name, (settings, share) in CONFIGS.items():
+                d = a.duration * share
                 s = samples[name]
                 s['physics'].append(physics(settings, d, a.cpu))
                 s['C master'].append(c_loop(harness, binary, guid, resources, var, settings, d, a.cpu)['us_per_step'])
-                s['FMPy master'].append(fmpy_loop(unzipped, md, var, settings, d / 4, a.cpu)[0])
+                s['FMPy master'].append(fmpy_loop(unpacked, var, settings, d / 4, a.cpu)[0])
                 print(f'round {r + 1}/{a.rounds} {name}: ' +
                       ', '.join(f'{k} {v[-1]:.2f} µs' for k, v in s.items()), flush=True)
     report = {'step_s': STEP, 'rounds': a.rounds, 'cpu': a.cpu,

@@ -14,10 +14,10 @@ STEPS = 0.01  # s: 441 communication steps
 @pytest.mark.parametrize('settings', [{}, {'reduction': '1'}], ids=['full order', 'reduced'])
 def test_a_c_master_reads_the_flow_fmpy_reads_to_the_bit(fmu_path, tmp_path, settings):
     harness = bench_fmi.build_harness(str(tmp_path))
-    unzipped, md, guid, binary, resources = bench_fmi.unpack(fmu_path, str(tmp_path))
-    var = bench_fmi.variables(md)
+    unpacked, guid, binary, resources = bench_fmi.unpack(tmp_path)
+    var = bench_fmi.variables(unpacked[1])
     c = bench_fmi.c_loop(harness, binary, guid, resources, var, settings, STEPS, None, warmup=0.0)
-    _, fmpy_sum = bench_fmi.fmpy_loop(unzipped, md, var, settings, STEPS, None, warmup=0.0)
+    _, fmpy_sum = bench_fmi.fmpy_loop(unpacked, var, settings, STEPS, None, warmup=0.0)
     assert c['steps_timed'] == round(STEPS / bench_fmi.STEP)
     assert c['outputs_read'] == len(bench_fmi.real_outputs(var)) >= 14
     # Σ Q over the steps, the glottis open for most of them: a real flow, summed in the
