@@ -124,6 +124,22 @@ def couple(vowel='a', p_lung=800.0, duration=1.0, rise=0.02, fold=None, tract=No
             f.close()
 
 
+# An irregular coupled cycle is chaotic: one run is one draw, and round-off (a
+# reordered sum in a new build) can turn a verdict on it (README, Coupling). Tests on
+# such runs judge the runs at p_lung × (1 + k·1e-9) for these k together, as the
+# Model Exchange test judges CVODE's (test_model_exchange.py).
+PERTURBATIONS = (0, 1, -1)
+
+
+def couple_perturbed(vowel, p_lung, duration, ks=PERTURBATIONS, workers=2, **options):
+    """`couple` at p_lung × (1 + k·1e-9) for each k in `ks`, `workers` runs at a time
+    (one process a core); the runs in the order of `ks`."""
+    import concurrent.futures as cf
+    with cf.ProcessPoolExecutor(workers) as ex:
+        runs = [ex.submit(couple, vowel, p_lung * (1 + k * 1e-9), duration, **options) for k in ks]
+        return [run.result() for run in runs]
+
+
 def vt_z0(area, rho=1.2, c=350.0):
     return rho * c / area
 
