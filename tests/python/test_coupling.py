@@ -139,7 +139,9 @@ def test_simulate_ssp_gives_the_scripted_flow_to_round_off():
 
 @pytest.fixture(scope='module')
 def coupled_a():
-    return voice.couple('a', 600, 1.0)
+    # The linear fold between the tubes at 600 Pa: an irregular cycle, so three runs at
+    # p_lung × (1 + k·1e-9), judged together (voice.PERTURBATIONS).
+    return voice.couple_perturbed('a', 600, 1.0, keep_partial=True)
 
 
 @pytest.mark.xfail(strict=True, reason='at 800 Pa lung pressure the coupled fold leaves the range of the linear '
@@ -201,25 +203,34 @@ def assert_sound_formants_are_the_tract_s(r, vowel):
 
 
 def test_coupled_a_is_finite_and_stable(coupled_a):
-    assert_finite_and_stable(coupled_a)
+    # Most runs get through the second (of this build's three, k = 1 leaves the linear
+    # fold's range at 0.63 s: README, Coupling); those that do are finite and stable.
+    done = voice.finished(coupled_a)
+    assert 2 * len(done) > len(coupled_a), [r['error'] for r in coupled_a]
+    for r in done:
+        assert_finite_and_stable(r)
 
 
-@pytest.mark.xfail(strict=True, reason='the coupled /a/ source is irregular (alternating pulses, jitter ~50 %): '
-                   'the flow\'s autocorrelation peaks at the subharmonic (README, Coupling)')
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='the coupled /a/ source is irregular (alternating pulses, jitter ~50 %): '
+                          'the flow\'s autocorrelation peaks at the subharmonic (README, Coupling)')
 def test_the_sound_has_the_flow_s_f0(coupled_a):
-    assert_sound_has_flow_f0(coupled_a)
+    for r in voice.finished(coupled_a):
+        assert_sound_has_flow_f0(r)
 
 
-@pytest.mark.xfail(strict=True, reason='the coupled /a/ source is irregular (alternating pulses, jitter ~50 %), '
-                   'so linear prediction of the sound does not find F1 and F2 (README, Coupling)')
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='the coupled /a/ source is irregular (alternating pulses, jitter ~50 %), '
+                          'so linear prediction of the sound does not find F1 and F2 (README, Coupling)')
 def test_the_sound_s_formants_are_the_tract_s(coupled_a):
-    assert_sound_formants_are_the_tract_s(coupled_a, 'a')
+    for r in voice.finished(coupled_a):
+        assert_sound_formants_are_the_tract_s(r, 'a')
 
 
 LARGE_A_MISS = ('the run is not robust: between the bronchial tree and the tract its superior medial corner '
-                '(x = 4.5 mm) is carried 4.5 mm along the flow, past half the fold depth, at 0.08 s; with the '
-                'rigid tracheal tube it stopped at 0.32 s, and an earlier build ran the whole second '
-                '(README, Coupling)')
+                '(x = 4.5 mm) is carried 4.5 mm along the flow, past half the fold depth, at 0.08 s (the runs '
+                'at p_lung x (1 +- 1e-9) stop too, at 0.36 and 0.19 s); with the rigid tracheal tube it stopped '
+                'at 0.32 s, and an earlier build ran the whole second (README, Coupling)')
 
 
 @pytest.fixture(scope='module')

@@ -61,7 +61,7 @@ def test_the_large_strain_pair_speaks_at_800_pa_where_the_linear_one_blows_up(lu
     # (voice.PERTURBATIONS), most must.
     runs = voice.couple_perturbed('a', 800.0, 0.12, fold={'large_deformation': True}, keep_partial=True,
                                   lungs=airways)
-    through = [r for r in runs if r['error'] is None]
+    through = voice.finished(runs)
     print(lungs, 'runs through 0.12 s:', len(through), 'of', len(runs), [r['error'] for r in runs])
     assert 2 * len(through) > len(runs), [r['error'] for r in runs]
     for large in through:

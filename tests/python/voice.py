@@ -140,6 +140,11 @@ def couple_perturbed(vowel, p_lung, duration, ks=PERTURBATIONS, workers=2, **opt
         return [run.result() for run in runs]
 
 
+def finished(runs):
+    """The runs of `couple_perturbed` (with keep_partial) that got to the end."""
+    return [r for r in runs if r['error'] is None]
+
+
 def vt_z0(area, rho=1.2, c=350.0):
     return rho * c / area
 
