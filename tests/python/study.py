@@ -233,8 +233,9 @@ def pending(cases, cases_dir, ident):
             continue
         stored = json.loads(path.read_text()).get('identity')
         if stored != ident:
-            raise SystemExit(f"{path} was computed with {stored}, not {ident} (another mesh or "
-                             "another build of vocalfold): use another --out or delete it")
+            raise SystemExit(f"{path} was computed with {stored}, not {ident} (another mesh, "
+                             "other --set settings or another build of vocalfold): use another "
+                             "--out or delete it")
     return todo
 
 
@@ -352,11 +353,24 @@ def versions():
     return v
 
 
+def with_settings(cases, settings):
+    """The simulation cases with `settings` (VocalFold parameters by name) added to
+    each pair's own (a case's own value wins); refused for the modal studies, whose
+    unit of work is the fold's modes, not a co-simulation."""
+    if not settings:
+        return cases
+    if not all(c.get('kind') == 'simulate' for c in cases):
+        raise SystemExit('--set applies to the co-simulation study (pitch-intensity), '
+                         'not to the modal ones')
+    return [{**c, 'set': {**settings, **c['set']}} for c in cases]
+
+
 def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size=MESH_SIZE,
               z_size=Z_SIZE, polyp_intervals=POLYP_INTERVALS, exe=EXE, analyse=True,
-              quiet=False, cases=None):
+              quiet=False, cases=None, settings=None):
     """Runs study `name` (or the given polyp `cases`, with their healthy
-    references); returns the table's rows and the metadata."""
+    references), with `settings` (NAME: value) in every co-simulation; returns the
+    table's rows and the metadata."""
     from tqdm import tqdm
     if name not in designs.DESIGNS:
         raise SystemExit(f"unknown study {name!r}; one of {', '.join(designs.DESIGNS)}")
@@ -368,8 +382,12 @@ def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size
     mesh = {'exe': str(exe), 'mesh_size': mesh_size, 'z_size': z_size,
             'polyp_intervals': polyp_intervals}
     meta_path = out / 'metadata.json'
+    settings = dict(sorted((settings or {}).items()))
     ident = identity(mesh)
-    cases = cases if cases is not None else designs.DESIGNS[name]()
+    if settings:
+        # Cases of other settings are other cases: a folder holds one set.
+        ident['settings'] = settings
+    cases = with_settings(cases if cases is not None else designs.DESIGNS[name](), settings)
     if not any(c.get('kind') == 'simulate' for c in cases):
         cases = designs.with_references(cases)
     task_list = pending_tasks(cases, pending(cases, cases_dir, ident))
@@ -389,7 +407,8 @@ def run_study(name, out=None, serial=False, scheduler=None, workers=2, mesh_size
     meta = {'study': name, 'cases': len(cases), 'run_now': run_now,
             'wall_seconds_this_run': wall, 'case_seconds_total': sum(case_seconds),
             'engine': 'serial' if serial else (scheduler or f'LocalCluster({workers})'),
-            'mesh': mesh, 'identity': ident, 'modes': N_MODES, 'versions': versions(),
+            'mesh': mesh, 'settings': settings, 'identity': ident, 'modes': N_MODES,
+            'versions': versions(),
             'date': time.strftime('%Y-%m-%dT%H:%M:%S%z')}
     meta_path.write_text(json.dumps(meta, indent=2))
     if analyse:
@@ -410,9 +429,18 @@ def main(argv=None):
     ap.add_argument('--polyp-intervals', type=int, default=POLYP_INTERVALS)
     ap.add_argument('--exe', type=Path, default=EXE,
                     help='the vocalfold executable (default: target/release/vocalfold)')
+    ap.add_argument('--set', dest='settings', action='append', default=[], metavar='NAME=VALUE',
+                    help='a VocalFold parameter for every co-simulation of pitch-intensity, e.g. '
+                         'large_deformation=true (repeatable; use another --out for each set)')
     a = ap.parse_args(argv)
+    settings = {}
+    for item in a.settings:
+        name, sep, value = item.partition('=')
+        if not sep or not name:
+            ap.error(f'--set {item!r}: expected NAME=VALUE')
+        settings[name] = value
     rows, meta = run_study(a.name, a.out, a.serial, a.scheduler, a.workers, a.mesh_size,
-                           a.z_size, a.polyp_intervals, exe=a.exe.resolve())
+                           a.z_size, a.polyp_intervals, exe=a.exe.resolve(), settings=settings)
     print(f"{meta['cases']} cases ({meta['run_now']} run now) in "
           f"{meta['wall_seconds_this_run']:.1f} s; wrote {a.out or 'results/study-' + a.name}/"
           "table.csv, metadata.json and plots")

@@ -130,3 +130,24 @@ def test_cases_differing_only_in_alpha_run_as_one_sweep_with_the_direct_answers(
     # The stiffness moves the frequencies by more than that agreement.
     f1 = [by_id[c['id']]['f1_hz'] for c in cases]
     assert max(f1) - min(f1) > 1e-6 * f1[0]
+
+
+def test_settings_reach_every_co_simulation_and_a_folder_holds_one_set(tmp_path):
+    # `study.py pitch-intensity --set NAME=VALUE`: the value goes to the CLI of every
+    # case (the row records it, and it changes the answer), a case's own value wins,
+    # and a folder computed with other settings is refused, as one of another mesh.
+    case = next(c for c in designs.pitch_intensity() if c['pairing'] == 'healthy' and c['p_sub'] == 800.0)
+    merged = study.with_settings([case, {**case, 'set': {'rest_gap': '0'}}], {'rest_gap': '3e-4'})
+    assert merged[0]['set'] == {'rest_gap': '3e-4'} and merged[1]['set'] == {'rest_gap': '0'}
+    with pytest.raises(SystemExit, match='co-simulation'):
+        study.with_settings(CASES, {'rest_gap': '3e-4'})
+    plain, _ = study.run_study('pitch-intensity', out=tmp_path / 'plain', cases=[case], analyse=False,
+                               quiet=True, serial=True)
+    apart, meta = study.run_study('pitch-intensity', out=tmp_path / 'apart', cases=[case], analyse=False,
+                                  quiet=True, serial=True, settings={'rest_gap': '3e-4'})
+    assert meta['settings'] == {'rest_gap': '3e-4'} and apart[0]['rest_gap'] == '3e-4'
+    # Folds 0.3 mm apart at rest (the default overlaps by 0.12 mm) pass more air.
+    assert apart[0]['mean_flow_cm3_s'] > 1.5 * plain[0]['mean_flow_cm3_s'] > 0
+    with pytest.raises(SystemExit, match='other --set settings'):
+        study.run_study('pitch-intensity', out=tmp_path / 'plain', cases=[case], analyse=False,
+                        quiet=True, serial=True, settings={'rest_gap': '3e-4'})
