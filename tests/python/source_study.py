@@ -37,6 +37,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
 from analysis import source_metrics  # noqa: E402
+from settings_arg import name_value  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 # VOCALFOLD_EXE: another build (a copy, so that long studies survive a rebuild).
@@ -702,18 +703,14 @@ def similarity():
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('what', nargs='?', default='all')
-    ap.add_argument('--base', action='append', default=[], metavar='NAME=VALUE',
+    ap.add_argument('--base', action='append', default=[], type=name_value, metavar='NAME=VALUE',
                     help='a parameter set in every case (repeatable)')
     ap.add_argument('--out-dir', help='where the CSVs, plots and report go (default results/source)')
     a = ap.parse_args()
     global OUT
     if a.out_dir:
         OUT = os.path.abspath(a.out_dir)
-    for item in a.base:
-        name, sep, value = item.partition('=')
-        if not sep or not name:
-            ap.error(f'--base {item!r}: expected NAME=VALUE')
-        BASE[name] = value
+    BASE.update(a.base)
     os.makedirs(OUT, exist_ok=True)
     parts = {'sensitivity': sensitivity, 'posture': posture, 'pressure': pressure,
              'asymmetry': asymmetry, 'convergence': convergence, 'report': report,

@@ -22,6 +22,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 import voice  # noqa: E402
 from analysis import source_metrics  # noqa: E402
 from acoustics_analysis import f0_autocorrelation, lpc_formants, pulse_shape  # noqa: E402
+from settings_arg import name_value  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 
@@ -43,9 +44,7 @@ def write_wav(path, x, fs=44100):
 
 def parse_setting(text):
     """'name=value' -> (name, bool | int | float | str), as FMPy's start values."""
-    name, sep, value = text.partition('=')
-    if not sep or not name:
-        raise argparse.ArgumentTypeError(f'{text!r}: expected NAME=VALUE')
+    name, value = name_value(text)
     low = value.strip().lower()
     if low in ('true', 'false'):
         return name, low == 'true'

@@ -34,6 +34,7 @@ from pathlib import Path
 import study_designs as designs
 import analysis
 from analysis import source_metrics
+from settings_arg import name_value
 
 ROOT = Path(__file__).resolve().parents[2]
 EXE = ROOT / 'target' / 'release' / 'vocalfold'
@@ -429,18 +430,13 @@ def main(argv=None):
     ap.add_argument('--polyp-intervals', type=int, default=POLYP_INTERVALS)
     ap.add_argument('--exe', type=Path, default=EXE,
                     help='the vocalfold executable (default: target/release/vocalfold)')
-    ap.add_argument('--set', dest='settings', action='append', default=[], metavar='NAME=VALUE',
+    ap.add_argument('--set', dest='settings', action='append', default=[], type=name_value,
+                    metavar='NAME=VALUE',
                     help='a VocalFold parameter for every co-simulation of pitch-intensity, e.g. '
                          'large_deformation=true (repeatable; use another --out for each set)')
     a = ap.parse_args(argv)
-    settings = {}
-    for item in a.settings:
-        name, sep, value = item.partition('=')
-        if not sep or not name:
-            ap.error(f'--set {item!r}: expected NAME=VALUE')
-        settings[name] = value
     rows, meta = run_study(a.name, a.out, a.serial, a.scheduler, a.workers, a.mesh_size,
-                           a.z_size, a.polyp_intervals, exe=a.exe.resolve(), settings=settings)
+                           a.z_size, a.polyp_intervals, exe=a.exe.resolve(), settings=dict(a.settings))
     print(f"{meta['cases']} cases ({meta['run_now']} run now) in "
           f"{meta['wall_seconds_this_run']:.1f} s; wrote {a.out or 'results/study-' + a.name}/"
           "table.csv, metadata.json and plots")
