@@ -344,7 +344,14 @@ pub fn solve_flow_with(
     let mut wetted = n;
     for j in i_min..n - 1 {
         if hs[j + 1] >= h_target {
-            let t = ((h_target - hs[j]) / (hs[j + 1] - hs[j])).clamp(0.0, 1.0);
+            // γ_S = 1 reaches the target at the minimum itself, where a flat
+            // stretch (hs[j + 1] = hs[j]) would make the interpolation 0/0:
+            // the flow separates at the narrowest station.
+            let t = if hs[j] >= h_target {
+                0.0
+            } else {
+                ((h_target - hs[j]) / (hs[j + 1] - hs[j])).clamp(0.0, 1.0)
+            };
             s_sep = s[j] + t * (s[j + 1] - s[j]);
             h_sep = h_target;
             wetted = j + 2;
@@ -481,6 +488,27 @@ mod tests {
             );
         }
         assert_eq!(sol.pressure_at(4e-3), p_supra);
+    }
+
+    #[test]
+    fn separation_at_the_minimum_of_a_flat_strip_is_finite() {
+        // γ_S = 1 (its declared lower bound): the jet leaves at the narrowest
+        // station. The channel converges to a flat strip of gap 0.1 mm from x = 2 to
+        // 3 mm and diverges after it; the interpolation toward γ_S h_min met 0/0 on
+        // the strip and gave Q = NaN.
+        let x: Vec<f64> = (0..=45).map(|i| i as f64 * 1e-4).collect();
+        let h: Vec<f64> = (0..=45i32)
+            .map(|i| 1e-4 + 2e-5 * f64::from((20 - i).max(0) + (i - 30).max(0)))
+            .collect();
+        let p = FlowParams {
+            gamma_sep: 1.0,
+            ..params(false)
+        };
+        let sol = solved(&p, &x, &h, 800.0, 0.0, 1e-6);
+        let q = p.length * 1e-4 * (2.0 * 800.0 / p.rho).sqrt();
+        assert!((sol.q - q).abs() < 1e-12 * q, "Q = {}", sol.q);
+        // The first station of the strip, where the gap first reaches h_min.
+        assert!((sol.x_sep - 2e-3).abs() < 1e-12, "x_sep = {}", sol.x_sep);
     }
 
     #[test]

@@ -192,6 +192,39 @@ def test_the_cli_refuses_what_it_used_to_misread_or_run_forever(cli_path, tmp_pa
     assert seconds < 5
 
 
+def test_every_parameter_at_its_bounds_runs_or_says_why(cli_path, fmu_path, tmp_path):
+    """Each number a user may set, alone at its declared min and at its max, in a 5 ms
+    run of the default (adducted) folds and of open ones (rest_gap 0.1 mm): finite
+    outputs, or a stated error; never a hang, a crash or a NaN. A state that is not
+    finite is a NaN made by the model, not a blow-up (that is caught while finite):
+    gamma_sep = 1, its min, gave Q = NaN on the open folds' flat strip."""
+    from concurrent.futures import ThreadPoolExecutor
+    import csv
+    import fmpy
+    md = fmpy.read_model_description(fmu_path)
+    cases = [(v.name, bound, posture) for v in bounded(md) if v.causality == 'parameter'
+             for bound in (v.min, v.max) for posture in ([], ['--set', 'rest_gap=1e-4'])
+             if not (v.name == 'rest_gap' and posture)]
+
+    def run(case):
+        name, value, posture = case
+        out = tmp_path / f'{name}_{value}_{len(posture)}.csv'
+        p = subprocess.run([cli_path, 'simulate', '--quiet', '--stop-time', '0.005', '--out', str(out),
+                            *posture, '--set', f'{name}={value}'], capture_output=True, text=True, timeout=300)
+        what = f'{name} = {value} {" ".join(posture)}'
+        if p.returncode != 0:
+            said = (p.returncode == 1 and p.stderr.strip().startswith('vocalfold:')
+                    and 'panicked' not in p.stderr and 'not finite' not in p.stderr)
+            return None if said else f'{what}: rc {p.returncode} {p.stderr[-300:]}'
+        rows = list(csv.reader(open(out)))[1:]
+        finite = rows and all(np.isfinite(float(x)) for row in rows for x in row)
+        return None if finite else f'{what}: non-finite output'
+
+    with ThreadPoolExecutor(2) as pool:
+        wrong = [w for w in pool.map(run, cases) if w]
+    assert len(cases) > 200 and wrong == [], wrong
+
+
 def test_the_cli_takes_strict_booleans(cli_path, tmp_path):
     for value in ['true', 'false', '1', '0']:
         code, err, _ = run_cli(cli_path, '--stop-time', '1e-4', '--set', f'viscous_loss={value}', tmp_path=tmp_path)

@@ -25,3 +25,13 @@ def test_the_check_agrees_where_the_basis_has_converged(cli_path):
     out = onset(cli_path, '--find-onset', '600', '--modes', '80', '--check-modes', '160', '--set', 'rest_gap=1e-4')
     assert out['agree'] is True, out
     assert abs(out['onset_pressure_pa'] - out['check']['onset_pressure_pa']) <= 0.05 * out['check']['onset_pressure_pa']
+
+
+def test_separation_at_the_narrowest_point_is_analysed_not_hung(cli_path):
+    # gamma_sep = 1, its declared lower bound, on open folds whose narrowest part is the
+    # default profile's flat strip: the flow's separation point was 0/0 there, the
+    # linearized forces NaN, and nalgebra's unbounded Schur iteration never returned
+    # (it ran for minutes). The static flow is then A_min sqrt(2 P_sub / rho) of each
+    # slice, finite, and the eigenvalues come back.
+    out = onset(cli_path, '--p-sub', '300', '--set', 'gamma_sep=1', '--set', 'rest_gap=1e-4')
+    assert out['q'] > 0 and all(m['growth'] == m['growth'] for m in out['modes']), out
