@@ -26,6 +26,24 @@ use std::path::Path;
 /// dependence (a static response already in the span): its direction is dropped.
 const DEPENDENCE: f64 = 1e-10;
 
+/// QR sweeps allowed per eigenvalue of a symmetric eigenproblem (a few suffice).
+const EIGEN_ITERATIONS: usize = 100;
+
+/// `SymmetricEigen::new` (the same tolerance, so the same bits) with a bound on its
+/// iterations, which nalgebra's own leaves unbounded: a matrix with a NaN would
+/// never converge, and a build must fail with a message instead of hanging.
+fn bounded_eigen(
+    m: DMatrix<f64>,
+    what: &str,
+) -> Result<SymmetricEigen<f64, nalgebra::Dyn>, String> {
+    if m.iter().any(|v| !v.is_finite()) {
+        return Err(format!("reduced fold: {what} is not finite"));
+    }
+    let n = m.nrows();
+    SymmetricEigen::try_new(m, f64::EPSILON, EIGEN_ITERATIONS * n.max(1))
+        .ok_or_else(|| format!("reduced fold: the eigenvalues of {what} did not converge"))
+}
+
 #[derive(Debug, Clone)]
 pub struct ReducedBasis {
     /// Ψ (n × N): M-orthonormal, Ψᵀ K Ψ = diag(λ), λ ascending.
@@ -160,7 +178,7 @@ impl ReducedBasis {
         // M-orthonormalise the added vectors, dropping dependent directions.
         let mr = apply(m, &r);
         let gram = symmetrize(r.transpose() * &mr);
-        let eig = SymmetricEigen::new(gram);
+        let eig = bounded_eigen(gram, "the added vectors' Gram matrix")?;
         let keep: Vec<usize> = (0..eig.eigenvalues.len())
             .filter(|&i| eig.eigenvalues[i] > DEPENDENCE * full_size)
             .collect();
@@ -174,7 +192,7 @@ impl ReducedBasis {
         }
         // Rayleigh–Ritz on span T (M-orthonormal): Ψ = T Y with Yᵀ (Tᵀ K T) Y = diag λ.
         let kt = apply(integrator.stiffness(), &t);
-        let keig = SymmetricEigen::new(symmetrize(t.transpose() * &kt));
+        let keig = bounded_eigen(symmetrize(t.transpose() * &kt), "the reduced stiffness")?;
         let mut order: Vec<usize> = (0..keig.eigenvalues.len()).collect();
         order.sort_by(|&a, &b| keig.eigenvalues[a].total_cmp(&keig.eigenvalues[b]));
         let y = DMatrix::from_fn(order.len(), order.len(), |i, j| {
