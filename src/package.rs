@@ -6,7 +6,9 @@
 //! build.rs.
 
 use crate::acoustics::area::BUILT_IN;
-use crate::geometry::{DEFAULT_PROFILE_JSON, PARABOLIC_PROFILE_JSON};
+use crate::geometry::{
+    DEFAULT_PROFILE_JSON, LOWER_CONSTRICTION_PROFILE_JSON, PARABOLIC_PROFILE_JSON,
+};
 use crate::model_description::{self as md, lungs, vocal_tract, Causality, Variable};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -47,6 +49,10 @@ pub fn fmu_specs() -> Vec<FmuSpec> {
             resources: vec![
                 ("resources/default_profile.json".into(), DEFAULT_PROFILE_JSON.as_bytes()),
                 ("resources/parabolic_profile.json".into(), PARABOLIC_PROFILE_JSON.as_bytes()),
+                (
+                    "resources/lower_constriction_profile.json".into(),
+                    LOWER_CONSTRICTION_PROFILE_JSON.as_bytes(),
+                ),
             ],
         },
         FmuSpec {

@@ -39,6 +39,12 @@ pub struct OnsetArgs {
     /// Any parameter as NAME=VALUE; repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Also the flow's coupling of the first N basis vectors: the Jacobian of the
+    /// load on them (ΦᵀJΦ, the N × N block; with `--basis modes` the structural
+    /// modes). Two modes whose off-diagonal entries have opposite signs can flutter
+    /// together (README, Calibration: "Why the flow did not drive the fundamental").
+    #[arg(long, value_name = "N")]
+    pub coupling: Option<usize>,
     /// Print one JSON line instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -145,10 +151,16 @@ pub fn onset(a: &OnsetArgs) -> CliResult {
             .take(a.show)
             .map(|m| serde_json::json!({"f": m.frequency, "growth": m.growth}))
             .collect();
-        println!(
-            "{}",
-            serde_json::json!({"p_sub": a.p_sub, "q": s.q, "gap_min": s.gap_min, "modes": modes})
-        );
+        let mut out =
+            serde_json::json!({"p_sub": a.p_sub, "q": s.q, "gap_min": s.gap_min, "modes": modes});
+        if let Some(n) = a.coupling {
+            let n = n.min(s.basis_hz.len());
+            out["basis_hz"] = serde_json::json!(s.basis_hz[..n]);
+            out["coupling"] = serde_json::json!((0..n)
+                .map(|i| (0..n).map(|j| s.aero[(i, j)]).collect::<Vec<_>>())
+                .collect::<Vec<_>>());
+        }
+        println!("{out}");
         return Ok(());
     }
     println!(
@@ -160,6 +172,16 @@ pub fn onset(a: &OnsetArgs) -> CliResult {
     println!("frequency [Hz]  growth rate [1/s]");
     for m in s.modes.iter().take(a.show) {
         println!("{:14.1}  {:+14.2}", m.frequency, m.growth);
+    }
+    if let Some(n) = a.coupling {
+        let n = n.min(s.basis_hz.len());
+        println!("the flow's coupling ΦᵀJΦ [1/s²], row a = force on basis vector a, column b = motion along b:");
+        for i in 0..n {
+            let row: Vec<String> = (0..n)
+                .map(|j| format!("{:+10.3e}", s.aero[(i, j)]))
+                .collect();
+            println!("{:7.1} Hz  {}", s.basis_hz[i], row.join(" "));
+        }
     }
     Ok(())
 }

@@ -10,5 +10,6 @@ mod profile;
 pub use polyp::{closest_approach_x, PlacedPolyp, Polyp};
 
 pub use profile::{
-    LayerProfile, PolyPiece, ProfileError, DEFAULT_PROFILE_JSON, PARABOLIC_PROFILE_JSON,
+    LayerProfile, PolyPiece, ProfileError, DEFAULT_PROFILE_JSON, LOWER_CONSTRICTION_PROFILE_JSON,
+    PARABOLIC_PROFILE_JSON,
 };

@@ -12,6 +12,10 @@ use std::path::Path;
 pub const DEFAULT_PROFILE_JSON: &str = include_str!("../resources/default_profile.json");
 /// The double-parabola profile of PARAMETERS.md (the default before the flat strip).
 pub const PARABOLIC_PROFILE_JSON: &str = include_str!("../resources/parabolic_profile.json");
+/// The profile whose closest approach is in the lower quarter of the medial surface,
+/// on which the fold phonates on its low modes (README, Calibration).
+pub const LOWER_CONSTRICTION_PROFILE_JSON: &str =
+    include_str!("../resources/lower_constriction_profile.json");
 
 /// Bounds on what a profile may describe [m] and on its file [bytes]: a human
 /// fold is about 0.3–0.5 cm thick and 0.8–1 cm deep (PARAMETERS.md); ten times
@@ -255,6 +259,18 @@ mod tests {
         // The PARAMETERS.md double parabola ships as a resource.
         let q = LayerProfile::from_json(PARABOLIC_PROFILE_JSON).unwrap();
         assert!(close(q.medial(0.6 * 0.45e-2), 0.005e-2));
+        // So does the lower-constriction profile: its stated dimensions, C¹ at the
+        // closest approach, and the layers' depths under the medial surface.
+        let r = LayerProfile::from_json(LOWER_CONSTRICTION_PROFILE_JSON).unwrap();
+        assert!(close(r.thickness, 0.49e-2) && close(r.depth, 0.9e-2));
+        for (x, y) in [(0.0, 0.10e-2), (0.115e-2, 0.005e-2), (0.49e-2, 0.02e-2)] {
+            assert!(close(r.medial(x), y), "y({x}) = {}", r.medial(x));
+        }
+        let (xm, e) = (0.115e-2, 1e-7);
+        assert!(((r.medial(xm) - r.medial(xm - e)) / e).abs() < 1e-3);
+        assert!(((r.medial(xm + e) - r.medial(xm)) / e).abs() < 1e-3);
+        assert!(close(r.ligament(0.3e-2) - r.medial(0.3e-2), 0.05e-2));
+        assert!(close(r.body(0.05e-2) - r.medial(0.05e-2), 0.15e-2));
     }
 
     #[test]

@@ -47,6 +47,15 @@ pub struct Stability {
     pub gap_min: f64,
     /// Oscillatory eigenvalues (Im λ > 0), largest growth first.
     pub modes: Vec<AeroelasticMode>,
+    /// The load's Jacobian on the basis, ΦᵀJΦ [1/s² per unit modal mass]: entry
+    /// (a, b) is the generalized force on basis vector a per unit motion along b
+    /// (flow, fibre-stress growth and contact). Its off-diagonal pairs say whether
+    /// two modes can flutter together: a product J_ab J_ba < 0 (a non-conservative
+    /// coupling) lets the flow merge their frequencies and split their damping
+    /// (Zhang, Neubauer & Berry 2007); a product > 0 pushes them apart.
+    pub aero: DMatrix<f64>,
+    /// The basis vectors' own frequencies √λ / 2π [Hz], in the order of `aero`.
+    pub basis_hz: Vec<f64>,
 }
 
 impl Stability {
@@ -324,6 +333,12 @@ impl VocalFoldPair {
             gap_min: out_flow.gap_min,
             state: s,
             modes: out,
+            aero: jphi,
+            basis_hz: modes
+                .eigenvalues
+                .iter()
+                .map(|l| l.sqrt() / (2.0 * std::f64::consts::PI))
+                .collect(),
         })
     }
 }

@@ -366,6 +366,57 @@ def test_with_contact_damping_the_a_sound_has_the_tract_s_formants(coupled_a_dam
     assert_sound_formants_are_the_tract_s(coupled_a_damped, 'a')
 
 
+# The lower-constriction source (source_presets.LOWER_CONSTRICTION; README, Calibration),
+# the linear fold, between the bronchial tree and each tract at 800 Pa lung pressure for
+# 1 s, where the default linear fold leaves its range at 32 ms. Its coupled cycles are
+# regular: the runs at p_lung x (1 +- 1e-9) repeat every measure below to 1e-8 relative
+# (README, Coupling), so one run each is judged.
+PRESET_MISSES = {
+    ('a', 'f0'): 'the /a/ sound\'s autocorrelation F0 (106.5 Hz) is 7.2 % from the flow\'s (99.4 Hz), '
+                 'whose pulses vary within the period (README, Coupling)',
+    ('i', 'f0'): 'the /i/ sound\'s F0 (106.4 Hz) is 3.0 % from the flow\'s (103.3 Hz) (README, Coupling)',
+    ('a', 'formants'): 'LPC puts the /a/ sound\'s F1 at 949 Hz (tract 785 Hz, 21 %) and finds no F2 near '
+                       '1,096 Hz (README, Coupling)',
+    ('u', 'formants'): 'LPC puts the /u/ sound\'s F1 at 209 Hz against the tract\'s 235 Hz (10.9 %), a '
+                       'formant at 1.9 F0 (README, Coupling)',
+}
+
+
+def couple_preset(vowel):
+    from source_presets import LOWER_CONSTRICTION
+    return voice.couple(vowel, 800, 1.0, fold=LOWER_CONSTRICTION, keep_partial=True)
+
+
+@pytest.fixture(scope='module')
+def preset_voices():
+    import concurrent.futures as cf
+    with cf.ProcessPoolExecutor(2) as ex:
+        return dict(zip('aiu', ex.map(couple_preset, 'aiu')))
+
+
+def mark_preset_miss(request, vowel, what):
+    if (vowel, what) in PRESET_MISSES:
+        request.node.add_marker(pytest.mark.xfail(strict=True, raises=AssertionError,
+                                                  reason=PRESET_MISSES[(vowel, what)]))
+
+
+@pytest.mark.parametrize('vowel', ['a', 'i', 'u'])
+def test_the_lower_constriction_source_speaks_each_vowel_for_a_second_stably(preset_voices, vowel):
+    assert_ran_one_second_stably(preset_voices[vowel])
+
+
+@pytest.mark.parametrize('vowel', ['a', 'i', 'u'])
+def test_the_lower_constriction_source_s_sound_has_the_flow_s_f0(preset_voices, vowel, request):
+    mark_preset_miss(request, vowel, 'f0')
+    assert_sound_has_flow_f0(preset_voices[vowel])
+
+
+@pytest.mark.parametrize('vowel', ['a', 'i', 'u'])
+def test_the_lower_constriction_source_s_sound_has_the_tract_s_formants(preset_voices, vowel, request):
+    mark_preset_miss(request, vowel, 'formants')
+    assert_sound_formants_are_the_tract_s(preset_voices[vowel], vowel)
+
+
 def test_speak_reports_a_run_the_model_stops_and_keeps_what_it_ran(tmp_path):
     """The linear pair leaves its range coupled at 800 Pa (above): speak.py says where
     it stopped, exits non-zero, and keeps the part it ran as CSV and WAV."""

@@ -35,3 +35,24 @@ def test_separation_at_the_narrowest_point_is_analysed_not_hung(cli_path):
     # slice, finite, and the eigenvalues come back.
     out = onset(cli_path, '--p-sub', '300', '--set', 'gamma_sep=1', '--set', 'rest_gap=1e-4')
     assert out['q'] > 0 and all(m['growth'] == m['growth'] for m in out['modes']), out
+
+
+def test_the_flow_couples_the_low_pair_for_flutter_only_with_the_lower_constriction(cli_path):
+    # The lowest structural modes 2 and 3 are the fold's lateral translation and its
+    # rotation (convergent-divergent) in both set-ups (README, Calibration, "Why the flow
+    # did not drive the fundamental"). The flow's coupling of the two, J_23 J_32, is
+    # positive on the default profile (opened 0.1 mm, 300 Pa): the pair repels, and only
+    # cover modes flutter; with the closest approach in the lower quarter it is negative,
+    # and the pair merges into the fold's ~130 Hz flutter.
+    from source_presets import LOWER_CONSTRICTION, cli_settings
+
+    def coupling(*sets):
+        out = onset(cli_path, '--p-sub', '300', '--basis', 'modes', '--modes', '40', '--coupling', '3', *sets)
+        j = out['coupling']
+        return j[1][2] * j[2][1], out
+    default, d = coupling('--set', 'rest_gap=1e-4')
+    lower, l = coupling(*cli_settings(LOWER_CONSTRICTION))
+    print(d['basis_hz'], default, l['basis_hz'], lower)
+    assert default > 0 and lower < 0
+    assert max(m['growth'] for m in d['modes'] if m['f'] < 150) < -15  # the pair keeps its damping
+    assert max(m['growth'] for m in l['modes'] if m['f'] < 150) > -10  # the pair's damping split
