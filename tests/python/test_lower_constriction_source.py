@@ -1,8 +1,8 @@
 """The lower-constriction source (source_presets.LOWER_CONSTRICTION; README, Calibration,
 "A source on the fold's low modes"): issue 6's targets for the default model, asserted
 for this opt-in set, which the default does not yet use. Its misses are strict xfails.
-Every figure over the last 0.3 s of a 0.5 s run (the cycle has settled by 0.2 s: the
-same measures over 0.6-1.0 s agree to 0.1 %, README)."""
+Every figure over the last 0.3 s of a 0.5 s run (the cycle has settled by 0.2 s: at
+800 Pa the same measures over 0.6-1.0 s of a 1 s run agree to 0.01 %)."""
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
