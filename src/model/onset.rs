@@ -14,11 +14,8 @@
 use super::pair::{Inputs, ModelError, PairState, VocalFoldPair};
 use super::params::LEFT;
 use super::reduction::{BasisKind, ReducedBasis};
-use crate::solver::{lowest_modes, Modes, Newmark, NewmarkState};
+use crate::solver::{bounded_eigen, lowest_modes, Modes, Newmark, NewmarkState};
 use nalgebra::{DMatrix, DVector};
-
-/// QR iterations allowed per eigenvalue (the Francis steps need two to four).
-const SCHUR_ITERATIONS: usize = 100;
 
 /// The basis the aeroelastic system is projected on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -307,18 +304,14 @@ impl VocalFoldPair {
                 a[(nm + i, j)] = -kij;
             }
         }
-        // nalgebra's own `complex_eigenvalues` iterates without a bound, and a
-        // matrix with a NaN in it never converges: the analysis would hang.
-        if a.iter().any(|v| !v.is_finite()) {
-            return Err(err(format!(
-                "the linearized flow forces at p_sub = {} Pa are not finite",
+        // Bounded: a NaN in the forces must fail here, not hang the analysis.
+        let eigenvalues = bounded_eigen::complex_eigenvalues(a).map_err(|e| {
+            err(format!(
+                "the aeroelastic eigenvalues at p_sub = {} Pa: {e}",
                 inputs.p_sub
-            )));
-        }
-        let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, SCHUR_ITERATIONS * 2 * nm)
-            .ok_or_else(|| err("the aeroelastic eigenvalues did not converge"))?;
-        let mut out: Vec<AeroelasticMode> = schur
-            .complex_eigenvalues()
+            ))
+        })?;
+        let mut out: Vec<AeroelasticMode> = eigenvalues
             .iter()
             .filter(|l| l.im > 0.0)
             .map(|l| AeroelasticMode {

@@ -18,7 +18,7 @@
 use super::basis_cache;
 use super::fold::MAX_DENSE_ENTRIES;
 use crate::assembly::SymMatrix;
-use crate::solver::{lowest_modes, lowest_modes_ordered, Newmark};
+use crate::solver::{bounded_eigen, lowest_modes, lowest_modes_ordered, Newmark};
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::path::Path;
 
@@ -26,22 +26,13 @@ use std::path::Path;
 /// dependence (a static response already in the span): its direction is dropped.
 const DEPENDENCE: f64 = 1e-10;
 
-/// QR sweeps allowed per eigenvalue of a symmetric eigenproblem (a few suffice).
-const EIGEN_ITERATIONS: usize = 100;
-
-/// `SymmetricEigen::new` (the same tolerance, so the same bits) with a bound on its
-/// iterations, which nalgebra's own leaves unbounded: a matrix with a NaN would
-/// never converge, and a build must fail with a message instead of hanging.
+/// The symmetric eigendecomposition of `m` (bounded: `solver::bounded_eigen`), its
+/// failure named for the matrix `what`.
 fn bounded_eigen(
     m: DMatrix<f64>,
     what: &str,
 ) -> Result<SymmetricEigen<f64, nalgebra::Dyn>, String> {
-    if m.iter().any(|v| !v.is_finite()) {
-        return Err(format!("reduced fold: {what} is not finite"));
-    }
-    let n = m.nrows();
-    SymmetricEigen::try_new(m, f64::EPSILON, EIGEN_ITERATIONS * n.max(1))
-        .ok_or_else(|| format!("reduced fold: the eigenvalues of {what} did not converge"))
+    bounded_eigen::symmetric_eigen(m).map_err(|e| format!("reduced fold, {what}: {e}"))
 }
 
 #[derive(Debug, Clone)]

@@ -1,5 +1,6 @@
 //! Linear solvers and time integration.
 
+pub mod bounded_eigen;
 mod cholesky;
 pub mod dense;
 mod modal;
